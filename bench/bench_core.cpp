@@ -1,0 +1,113 @@
+// Benchmarks of the genome core: whole-genome generation, native save and
+// load, GSS and .3dg parse throughput (MB/s), and peak memory. Numbers go
+// into docs/BENCHMARKS.md (run: build/release/bench/st_bench).
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <filesystem>
+
+#include "core/io/gss.hpp"
+#include "core/io/native.hpp"
+#include "core/io/tdg.hpp"
+#include "core/io/text.hpp"
+#include "core/synth/generator.hpp"
+
+using namespace st;
+
+namespace {
+
+double peak_rss_mib() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
+std::string bench_dir() {
+    const auto d = std::filesystem::temp_directory_path() / "st_bench";
+    std::filesystem::create_directories(d);
+    return d.string();
+}
+
+const Genome& human() {
+    static const Genome g = [] {
+        synth::GeneratorOptions o;
+        return synth::generate(o);
+    }();
+    return g;
+}
+
+void BM_GenerateHuman(benchmark::State& st) {
+    synth::GeneratorOptions o;
+    o.threads = static_cast<int>(st.range(0));
+    size_t n = 0;
+    for (auto _ : st) {
+        Genome g = synth::generate(o);
+        n = g.levels[3].size();
+        benchmark::DoNotOptimize(g.levels[3].pos.data());
+    }
+    st.counters["nucleosomes"] = static_cast<double>(n);
+    st.counters["peak_rss_MiB"] = peak_rss_mib();
+}
+BENCHMARK(BM_GenerateHuman)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->UseRealTime();
+
+void BM_NativeSave(benchmark::State& st) {
+    const Genome& g = human();
+    const std::string p = bench_dir() + "/human.stg";
+    for (auto _ : st) io::write_native(g, p);
+    st.counters["MB"] = static_cast<double>(std::filesystem::file_size(p)) / 1e6;
+    st.counters["bytes_per_nucleosome"] = static_cast<double>(g.resident_bytes()) / static_cast<double>(g.levels[3].size());
+}
+BENCHMARK(BM_NativeSave)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->UseRealTime();
+
+void BM_NativeLoadWarm(benchmark::State& st) {
+    const std::string p = bench_dir() + "/human.stg";
+    if (!std::filesystem::exists(p)) io::write_native(human(), p);
+    { Genome warm = io::read_native(p); }  // page cache warm
+    for (auto _ : st) {
+        Genome g = io::read_native(p);
+        benchmark::DoNotOptimize(g.levels[3].pos.data());
+    }
+    st.counters["MB/s"] = benchmark::Counter(static_cast<double>(std::filesystem::file_size(p)) / 1e6,
+                                             benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_NativeLoadWarm)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->UseRealTime();
+
+// A GSS file of the scaled-down genome at every level (about 30 MB).
+const std::string& gss_text() {
+    static const std::string t = [] {
+        synth::GeneratorOptions o;
+        synth::apply_preset("mini", o);
+        const std::string p = bench_dir() + "/mini.gss";
+        io::write_gss(synth::generate(o), p);
+        return io::read_file(p);
+    }();
+    return t;
+}
+
+void BM_GssParse(benchmark::State& st) {
+    const std::string& text = gss_text();
+    for (auto _ : st) {
+        io::ImportReport r;
+        Genome g = io::parse_gss(text, "mini.gss", {}, r);
+        benchmark::DoNotOptimize(g.levels[3].pos.data());
+    }
+    st.SetBytesProcessed(static_cast<int64_t>(st.iterations() * text.size()));
+    st.counters["MB"] = static_cast<double>(text.size()) / 1e6;
+}
+BENCHMARK(BM_GssParse)->Unit(benchmark::kMillisecond)->Repetitions(5)->UseRealTime();
+
+void BM_TdgParse(benchmark::State& st) {
+    const std::string text = io::read_file(ST_SHARED_DATA "/3dg/gm12878_cell1_chr1-9.3dg");
+    for (auto _ : st) {
+        io::ImportReport r;
+        Genome g = io::parse_3dg(text, "cell.3dg", {}, {}, r);
+        benchmark::DoNotOptimize(g.levels[1].pos.data());
+    }
+    st.SetBytesProcessed(static_cast<int64_t>(st.iterations() * text.size()));
+    st.counters["MB"] = static_cast<double>(text.size()) / 1e6;
+}
+BENCHMARK(BM_TdgParse)->Unit(benchmark::kMillisecond)->Repetitions(5)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

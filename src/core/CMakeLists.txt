@@ -1,0 +1,30 @@
+# st_core: the genome model, file formats, generator. It links no graphics
+# library and may include none (tests/layering checks the sources).
+set(ST_EMBED_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_data.cpp)
+add_custom_command(
+  OUTPUT ${ST_EMBED_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${ST_EMBED_CPP} -DDATA=${PROJECT_SOURCE_DIR}/data
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_data.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/cmake/embed_data.cmake
+          ${PROJECT_SOURCE_DIR}/data/genome/hg38.chrom.sizes
+          ${PROJECT_SOURCE_DIR}/data/genome/gene_counts.tsv
+  COMMENT "Embedding data/genome")
+
+add_library(st_core STATIC
+  model/genome.cpp
+  io/atomic_file.cpp
+  io/text.cpp
+  io/import.cpp
+  io/native.cpp
+  io/gss_reader.cpp
+  io/gss_writer.cpp
+  io/tdg_reader.cpp
+  io/tdg_writer.cpp
+  io/formats.cpp
+  io/cache.cpp
+  synth/hilbert.cpp
+  synth/territories.cpp
+  synth/generator.cpp
+  ${ST_EMBED_CPP})
+target_include_directories(st_core PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${FAST_FLOAT_INCLUDE})
+target_link_libraries(st_core PUBLIC fmt::fmt Threads::Threads PRIVATE st_warnings nlohmann_json::nlohmann_json PkgConfig::XXHASH)

@@ -1,0 +1,333 @@
+// Generator of the built-in genome (see generator.hpp for the model).
+#include "core/synth/generator.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <fmt/format.h>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "core/synth/hilbert.hpp"
+#include "core/synth/territories.hpp"
+#include "core/util/embedded_data.hpp"
+#include "core/util/rng.hpp"
+
+namespace st::synth {
+
+std::vector<ChromosomeSpec> hg38_chromosomes() {
+    std::map<std::string, double> genes;
+    {
+        std::istringstream in{std::string(embedded::gene_counts_tsv())};
+        std::string name;
+        double count;
+        while (in >> name >> count) genes[name] = count;
+    }
+    std::vector<ChromosomeSpec> out;
+    std::istringstream in{std::string(embedded::hg38_chrom_sizes())};
+    std::string name;
+    uint64_t len;
+    while (in >> name >> len) {
+        const double g = genes.count(name) ? genes[name] : 0.0;
+        out.push_back({name, static_cast<uint32_t>(len), g / (static_cast<double>(len) / 1e6)});
+    }
+    return out;
+}
+
+std::vector<std::string> preset_names() {
+    return {"human", "human-xy", "haploid", "coarse", "mini", "chr19"};
+}
+
+bool apply_preset(const std::string& name, GeneratorOptions& o) {
+    if (name == "human") {
+        o.karyotype = Karyotype::XX;
+    } else if (name == "human-xy") {
+        o.karyotype = Karyotype::XY;
+    } else if (name == "haploid") {
+        o.karyotype = Karyotype::Haploid;
+    } else if (name == "coarse") {
+        o.finest = LevelId::Fiber;
+    } else if (name == "mini") {
+        o.length_scale = 0.01;
+        o.fibers_per_locus = 10;
+        o.nucleus_diameter_nm = 6000 * std::cbrt(0.01);
+    } else if (name == "chr19") {
+        o.only = {"chr19"};
+    } else {
+        return false;
+    }
+    return true;
+}
+
+std::string options_key(const GeneratorOptions& o) {
+    std::string only;
+    for (const auto& s : o.only) only += s + ",";
+    return fmt::format("k{}-o{}-ls{}-f{}-bp{}-npf{}-fpl{}-d{}-fill{}-r{}-s{}", static_cast<int>(o.karyotype),
+                       only, o.length_scale, static_cast<int>(o.finest), o.bp_per_nucleosome,
+                       o.nucleosomes_per_fiber, o.fibers_per_locus, o.nucleus_diameter_nm,
+                       o.territory_fill, o.nucleosome_radius_nm, o.seed);
+}
+
+namespace {
+
+constexpr double kTerritoryMargin = 1.08;
+
+struct Mat3 {
+    double m[3][3];
+};
+
+// Uniform random rotation (Shoemake's quaternion method).
+Mat3 random_rotation(Rng& rng) {
+    const double u1 = rng.uniform(), u2 = rng.uniform(0, 2 * M_PI), u3 = rng.uniform(0, 2 * M_PI);
+    const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
+    const double w = a * std::sin(u2), x = a * std::cos(u2), y = b * std::sin(u3), z = b * std::cos(u3);
+    return {{{1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)},
+             {2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)},
+             {2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)}}};
+}
+
+// A smooth random displacement of the unit ball (two octaves of sines), so
+// that territories are not perfect lattices.
+struct Warp {
+    double f[6][3], ph[6], amp[6];
+    explicit Warp(Rng& rng) {
+        for (int k = 0; k < 6; ++k) {
+            const double freq = k < 3 ? 2.5 : 6.0;
+            for (auto& c : f[k]) c = rng.uniform(-1, 1) * freq;
+            ph[k] = rng.uniform(0, 2 * M_PI);
+            amp[k] = k < 3 ? 0.07 : 0.025;
+        }
+    }
+    void apply(double& x, double& y, double& z) const {
+        double d[3] = {0, 0, 0};
+        for (int k = 0; k < 6; ++k) {
+            const double s = amp[k] * std::sin(f[k][0] * x + f[k][1] * y + f[k][2] * z + ph[k]);
+            d[k % 3] += s;
+        }
+        x += d[0];
+        y += d[1];
+        z += d[2];
+    }
+};
+
+// Cube [-1,1]^3 to unit ball, with low volume distortion (elliptical grid map).
+void cube_to_ball(double& x, double& y, double& z) {
+    const double x2 = x * x, y2 = y * y, z2 = z * z;
+    const double nx = x * std::sqrt(std::max(0.0, 1 - y2 / 2 - z2 / 2 + y2 * z2 / 3));
+    const double ny = y * std::sqrt(std::max(0.0, 1 - z2 / 2 - x2 / 2 + z2 * x2 / 3));
+    const double nz = z * std::sqrt(std::max(0.0, 1 - x2 / 2 - y2 / 2 + x2 * y2 / 3));
+    x = nx;
+    y = ny;
+    z = nz;
+}
+
+struct ChromPlan {
+    ChromosomeSpec spec;
+    Copy copy;
+    uint16_t copy_index;
+    uint32_t length;
+    uint64_t count[kLevelCount] = {};   // elements per level
+    uint64_t offset[kLevelCount] = {};  // first global index per level
+};
+
+}  // namespace
+
+Genome generate(const GeneratorOptions& o, const Progress& progress) {
+    if (o.bp_per_nucleosome == 0 || o.nucleosomes_per_fiber == 0 || o.fibers_per_locus == 0)
+        throw std::invalid_argument("generator: element sizes must be positive");
+    if (!(o.length_scale > 0) || !(o.nucleus_diameter_nm > 0) || !(o.territory_fill > 0))
+        throw std::invalid_argument("generator: scale, diameter and fill must be positive");
+    const int finest = static_cast<int>(o.finest);
+    if (finest < 1) throw std::invalid_argument("generator: the finest level must be locus or finer");
+
+    // Base pairs per element of each level.
+    uint64_t bp[kLevelCount];
+    bp[3] = o.bp_per_nucleosome;
+    bp[2] = bp[3] * o.nucleosomes_per_fiber;
+    bp[1] = bp[2] * o.fibers_per_locus;
+    bp[0] = 0;
+
+    // The karyotype, in the order chr1 (maternal, paternal), chr2, ...
+    const auto specs = hg38_chromosomes();
+    std::vector<ChromPlan> all;
+    for (const auto& s : specs) {
+        const bool is_x = s.name == "chrX", is_y = s.name == "chrY";
+        std::vector<Copy> copies;
+        if (o.karyotype == Karyotype::Haploid) {
+            if (!is_y) copies = {Copy::Maternal};
+        } else if (is_y) {
+            if (o.karyotype == Karyotype::XY) copies = {Copy::Paternal};
+        } else if (is_x && o.karyotype == Karyotype::XY) {
+            copies = {Copy::Maternal};
+        } else {
+            copies = {Copy::Maternal, Copy::Paternal};
+        }
+        uint16_t ci = 0;
+        for (Copy c : copies) {
+            ChromPlan p{s, c, ci++, 0};
+            p.length = static_cast<uint32_t>(
+                std::max<double>(static_cast<double>(bp[finest]), std::round(s.length * o.length_scale)));
+            for (int k = 1; k <= finest; ++k) p.count[k] = (p.length + bp[k] - 1) / bp[k];
+            p.count[0] = 1;
+            all.push_back(p);
+        }
+    }
+    // Volume per finest element from the whole karyotype, so that a subset
+    // (one chromosome) keeps the density of a full nucleus.
+    uint64_t total_full = 0;
+    for (const auto& p : all) total_full += p.count[finest];
+    const double rn = 0.5 * o.nucleus_diameter_nm;
+    const double v_nucleus = 4.0 / 3.0 * M_PI * rn * rn * rn;
+    const double v_elem = o.territory_fill * v_nucleus / static_cast<double>(total_full);
+
+    std::vector<ChromPlan> plan;
+    for (const auto& p : all)
+        if (o.only.empty() || std::find(o.only.begin(), o.only.end(), p.spec.name) != o.only.end())
+            plan.push_back(p);
+    if (plan.empty()) throw std::invalid_argument("generator: no chromosome selected");
+    uint64_t total[kLevelCount] = {};
+    for (auto& p : plan)
+        for (int k = 0; k <= finest; ++k) {
+            p.offset[k] = total[k];
+            total[k] += p.count[k];
+        }
+    if (total[finest] > 0xFFFFFFF0ull) throw std::invalid_argument("generator: too many elements");
+
+    // Territories: radius from volume, depth from gene-density rank.
+    std::vector<double> density;
+    for (const auto& p : plan) density.push_back(p.spec.gene_density);
+    std::vector<double> sorted = density;
+    std::sort(sorted.begin(), sorted.end(), std::greater<>());
+    std::vector<TerritoryInput> tin;
+    std::vector<double> terr_r;
+    for (size_t i = 0; i < plan.size(); ++i) {
+        const double r = std::cbrt(3.0 * static_cast<double>(plan[i].count[finest]) * v_elem / (4 * M_PI));
+        const auto rank = static_cast<double>(std::lower_bound(sorted.begin(), sorted.end(), density[i],
+                                                               std::greater<>()) - sorted.begin());
+        // Placed with room for the warp and jitter that roughen its surface.
+        tin.push_back({r * kTerritoryMargin, plan.size() > 1 ? rank / static_cast<double>(plan.size() - 1) : 0.0});
+        terr_r.push_back(r);
+    }
+    const std::vector<Vec3> centre = place_territories(tin, rn, o.seed);
+
+    Genome g;
+    g.assembly = "hg38";
+    g.level_count = finest + 1;
+    for (int k = 0; k <= finest; ++k) {
+        Level& lv = g.levels[k];
+        lv.pos.resize(total[k]);
+        lv.start.resize(total[k]);
+        if (k > 0) lv.parent.resize(total[k]);
+        const double m = k == 0 ? 0.0 : static_cast<double>(bp[k] / bp[finest]);
+        lv.uniform_radius = static_cast<float>(0.8 * std::cbrt(3.0 * m * v_elem / (4 * M_PI)));
+    }
+    if (finest == 3) g.levels[3].uniform_radius = static_cast<float>(o.nucleosome_radius_nm);
+    for (int k = 0; k < finest; ++k) g.levels[k].radius.resize(total[k]);
+    g.levels[0].end.resize(plan.size());
+    for (size_t c = 0; c < plan.size(); ++c) {
+        const auto& p = plan[c];
+        g.chromosomes.push_back({p.spec.name, p.copy, p.copy_index, p.length});
+        g.levels[0].start[c] = 0;
+        g.levels[0].end[c] = p.length;
+    }
+
+    std::atomic<uint64_t> done{0};
+    std::atomic<size_t> next{0};
+    std::vector<size_t> order(plan.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(),
+              [&](size_t a, size_t b) { return plan[a].count[finest] > plan[b].count[finest]; });
+
+    auto work = [&] {
+        std::vector<Point3d> pts;
+        for (size_t t; (t = next.fetch_add(1)) < order.size();) {
+            const size_t c = order[t];
+            const ChromPlan& p = plan[c];
+            Rng rng(o.seed * 0x9E3779B97F4A7C15ull + c * 7919 + 1);
+            const Mat3 rot = random_rotation(rng);
+            const Warp warp(rng);
+            const double radius = terr_r[c];
+            const double spacing = std::cbrt(v_elem);
+            const double jitter = 0.2 * spacing / radius;
+            const uint64_t n = p.count[finest];
+            pts.resize(n);
+            hilbert_fill(n, pts.data());
+            Level& fl = g.levels[finest];
+            const uint64_t chunk = 1u << 16;
+            for (uint64_t i = 0; i < n; ++i) {
+                double x = 2 * pts[i].x - 1, y = 2 * pts[i].y - 1, z = 2 * pts[i].z - 1;
+                cube_to_ball(x, y, z);
+                warp.apply(x, y, z);
+                x += rng.uniform(-jitter, jitter);
+                y += rng.uniform(-jitter, jitter);
+                z += rng.uniform(-jitter, jitter);
+                const double wx = rot.m[0][0] * x + rot.m[0][1] * y + rot.m[0][2] * z;
+                const double wy = rot.m[1][0] * x + rot.m[1][1] * y + rot.m[1][2] * z;
+                const double wz = rot.m[2][0] * x + rot.m[2][1] * y + rot.m[2][2] * z;
+                const uint64_t gi = p.offset[finest] + i;
+                double px = centre[c].x + radius * wx, py = centre[c].y + radius * wy, pz = centre[c].z + radius * wz;
+                // Keep every sphere inside the nucleus.
+                const double pr = std::sqrt(px * px + py * py + pz * pz), room = rn - fl.uniform_radius;
+                if (pr > room) {
+                    px *= room / pr;
+                    py *= room / pr;
+                    pz *= room / pr;
+                }
+                fl.pos[gi] = {static_cast<float>(px), static_cast<float>(py), static_cast<float>(pz)};
+                if ((i + 1) % chunk == 0) {
+                    done += chunk;
+                    if (progress) progress(done.load(), total[finest]);
+                }
+            }
+            done += n % chunk;
+            if (progress) progress(done.load(), total[finest]);
+            // Ranges and parents of every level of this chromosome.
+            for (int k = 1; k <= finest; ++k) {
+                Level& lv = g.levels[k];
+                for (uint64_t i = 0; i < p.count[k]; ++i) {
+                    const uint64_t gi = p.offset[k] + i;
+                    lv.start[gi] = static_cast<uint32_t>(i * bp[k]);
+                    lv.parent[gi] = static_cast<uint32_t>(
+                        p.offset[k - 1] + (k == 1 ? 0 : i * bp[k] / bp[k - 1]));
+                }
+            }
+            // Coarser elements: the centroid of the finest elements they cover,
+            // and the radius of the ball with their radius of gyration
+            // (Rg^2 = 3/5 R^2), at least the size their volume share gives.
+            for (int k = finest - 1; k >= 0; --k) {
+                Level& lv = g.levels[k];
+                const uint64_t per = k == 0 ? n : bp[k] / bp[finest];
+                for (uint64_t i = 0; i < p.count[k]; ++i) {
+                    const uint64_t b = i * per, e = std::min<uint64_t>(n, b + per);
+                    double sx = 0, sy = 0, sz = 0, s2 = 0;
+                    for (uint64_t j = b; j < e; ++j) {
+                        const Vec3 q = fl.pos[p.offset[finest] + j];
+                        sx += q.x;
+                        sy += q.y;
+                        sz += q.z;
+                        s2 += double{q.x} * q.x + double{q.y} * q.y + double{q.z} * q.z;
+                    }
+                    const double inv = 1.0 / static_cast<double>(e - b);
+                    const double mx = sx * inv, my = sy * inv, mz = sz * inv;
+                    const double rg2 = std::max(0.0, s2 * inv - (mx * mx + my * my + mz * mz));
+                    const uint64_t gi = p.offset[k] + i;
+                    lv.pos[gi] = {static_cast<float>(mx), static_cast<float>(my), static_cast<float>(mz)};
+                    lv.radius[gi] = static_cast<float>(std::max(std::sqrt(rg2 * 5.0 / 3.0), double{lv.uniform_radius}));
+                }
+            }
+        }
+    };
+    const int threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+
+    if (auto err = finish_levels(g); !err.empty()) throw std::logic_error("generator: " + err);
+    compute_bounds(g);
+    return g;
+}
+
+}  // namespace st::synth

@@ -1,0 +1,47 @@
+// Helpers for I/O tests: temporary paths and genome comparison.
+#pragma once
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+#include <gtest/gtest.h>
+#include <string>
+
+#include "core/model/genome.hpp"
+
+namespace st::test {
+
+inline std::string temp_path(const std::string& name) {
+    const auto dir = std::filesystem::temp_directory_path() / ("st_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    return (dir / name).string();
+}
+
+// Same hierarchy, names, ranges; positions and radii within tol nm.
+inline void expect_same_genome(const Genome& a, const Genome& b, float tol) {
+    ASSERT_EQ(a.level_count, b.level_count);
+    ASSERT_EQ(a.chromosomes.size(), b.chromosomes.size());
+    for (size_t c = 0; c < a.chromosomes.size(); ++c) {
+        EXPECT_EQ(a.chromosomes[c].name, b.chromosomes[c].name);
+        EXPECT_EQ(a.chromosomes[c].copy_index, b.chromosomes[c].copy_index);
+        EXPECT_EQ(a.chromosomes[c].length, b.chromosomes[c].length);
+    }
+    for (int k = 0; k < a.level_count; ++k) {
+        const auto l = static_cast<LevelId>(k);
+        const Level& la = a.levels[k];
+        const Level& lb = b.levels[k];
+        ASSERT_EQ(la.size(), lb.size()) << level_name(l);
+        EXPECT_EQ(la.child_begin, lb.child_begin) << level_name(l);
+        for (uint32_t i = 0; i < la.size(); ++i) {
+            ASSERT_NEAR(la.pos[i].x, lb.pos[i].x, tol);
+            ASSERT_NEAR(la.pos[i].y, lb.pos[i].y, tol);
+            ASSERT_NEAR(la.pos[i].z, lb.pos[i].z, tol);
+            ASSERT_NEAR(la.radius_of(i), lb.radius_of(i), tol);
+            ASSERT_EQ(genomic_range(a, l, i).begin, genomic_range(b, l, i).begin);
+            ASSERT_EQ(genomic_range(a, l, i).end, genomic_range(b, l, i).end);
+        }
+    }
+}
+
+}  // namespace st::test
