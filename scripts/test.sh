@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The whole test suite: a build with warnings as errors and its tests, the
+# same under AddressSanitizer + UndefinedBehaviorSanitizer, and a short
+# libFuzzer run of each text reader. FUZZ_SECONDS (default 15) per target.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+jobs=$(nproc)
+
+echo "== build and test (warnings are errors)"
+cmake --preset ci >/dev/null
+cmake --build --preset ci -j "$jobs"
+ctest --preset ci -j "$jobs"
+
+echo "== build and test under ASan + UBSan"
+cmake --preset ci-asan >/dev/null
+cmake --build --preset ci-asan -j "$jobs"
+ctest --preset ci-asan -j "$jobs"
+
+echo "== fuzz the text readers"
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz -j "$jobs"
+bash fuzz/run.sh "${FUZZ_SECONDS:-15}"
+echo "all tests passed"
