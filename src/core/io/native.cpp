@@ -1,7 +1,13 @@
 // Native format reader and writer.
 #include "core/io/native.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <cstring>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -210,31 +216,59 @@ Genome read_native(const std::string& path) {
     } catch (const std::exception& e) {
         throw InputError::at_byte(path, meta_s->offset, std::string("bad metadata: ") + e.what());
     }
+    // Check every section's size first, then allocate, read and checksum
+    // the sections on two threads, largest first (allocating fresh pages is
+    // as costly as reading them, so it is shared out too).
+    struct Job {
+        const Section* s;
+        std::function<void*()> allocate;
+    };
+    std::vector<Job> jobs;
     for (const auto& s : table) {
         if (s.kind == kMeta) continue;
         if (s.level >= static_cast<uint32_t>(g.level_count))
             throw InputError::at_byte(path, s.offset, fmt::format("section for level {} beyond level count", s.level));
         Level& lv = g.levels[s.level];
         const uint64_t n = counts[s.level];
-        auto load = [&](auto& vec, uint64_t count) {
+        auto size_for = [&](auto& vec, uint64_t count) {
             using T = typename std::decay_t<decltype(vec)>::value_type;
             if (s.size != count * sizeof(T))
                 throw InputError::at_byte(path, s.offset, fmt::format("section {} (level {}) has {} bytes, expected {}", s.kind, s.level, s.size, count * sizeof(T)));
-            vec.resize(count);
-            section_data(s, vec.data());
+            jobs.push_back({&s, [&vec, count]() -> void* {
+                                vec.resize(count);
+                                return vec.data();
+                            }});
         };
         switch (s.kind) {
-            case kPos: load(lv.pos, n); break;
-            case kRadius: load(lv.radius, n); break;
-            case kStart: load(lv.start, n); break;
-            case kEnd: load(lv.end, n); break;
-            case kParent: load(lv.parent, n); break;
-            case kChildBegin: load(lv.child_begin, n + 1); break;
-            case kBoundCentre: load(g.bounds[s.level].centre, n); break;
-            case kBoundRadius: load(g.bounds[s.level].radius, n); break;
+            case kPos: size_for(lv.pos, n); break;
+            case kRadius: size_for(lv.radius, n); break;
+            case kStart: size_for(lv.start, n); break;
+            case kEnd: size_for(lv.end, n); break;
+            case kParent: size_for(lv.parent, n); break;
+            case kChildBegin: size_for(lv.child_begin, n + 1); break;
+            case kBoundCentre: size_for(g.bounds[s.level].centre, n); break;
+            case kBoundRadius: size_for(g.bounds[s.level].radius, n); break;
             default: throw InputError::at_byte(path, s.offset, fmt::format("unknown section kind {}", s.kind));
         }
     }
+    std::sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.s->size > b.s->size; });
+    std::atomic<size_t> next{0};
+    std::exception_ptr failure;
+    std::mutex failure_m;
+    auto worker = [&] {
+        for (size_t j; (j = next.fetch_add(1)) < jobs.size();) {
+            try {
+                section_data(*jobs[j].s, jobs[j].allocate());
+            } catch (...) {
+                std::lock_guard lock(failure_m);
+                if (!failure) failure = std::current_exception();
+            }
+        }
+    };
+    std::thread helper(worker);
+    worker();
+    helper.join();
+    if (failure) std::rethrow_exception(failure);
     // Index checks, so that a well-formed but inconsistent file cannot make
     // later code read out of bounds.
     if (g.chromosomes.size() != counts[0]) throw InputError(path, 0, "chromosome table does not match the chromosome level");
