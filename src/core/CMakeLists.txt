@@ -22,9 +22,14 @@ add_library(st_core STATIC
   io/tdg_writer.cpp
   io/formats.cpp
   io/cache.cpp
+  io/png.cpp
   synth/hilbert.cpp
   synth/territories.cpp
   synth/generator.cpp
+  scale/params.cpp
+  scale/semantic.cpp
+  plan/build_plan.cpp
+  plan/plan_json.cpp
   ${ST_EMBED_CPP})
 target_include_directories(st_core PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${FAST_FLOAT_INCLUDE})
-target_link_libraries(st_core PUBLIC fmt::fmt Threads::Threads PRIVATE st_warnings nlohmann_json::nlohmann_json PkgConfig::XXHASH)
+target_link_libraries(st_core PUBLIC fmt::fmt Threads::Threads PRIVATE st_warnings nlohmann_json::nlohmann_json PkgConfig::XXHASH PkgConfig::STB)

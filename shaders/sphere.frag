@@ -1,0 +1,38 @@
+#version 330 core
+// Ray-casts the sphere of the impostor; writes its depth, its view-space
+// normal and depth, its colour, and the ids that masks and picking read.
+in vec3 v_centre;
+in vec3 v_ray;
+in float v_radius;
+flat in vec4 v_colour;
+flat in uvec2 v_ids;
+
+uniform mat4 u_proj;
+uniform float u_near;
+
+layout(location = 0) out vec4 o_albedo;       // rgb colour, a coverage alpha (end fade)
+layout(location = 1) out vec4 o_normal;       // view-space normal * 0.5 + 0.5 (depth: the depth buffer)
+layout(location = 2) out uvec2 o_ids;         // element id, mask id
+
+void main() {
+    vec3 rd = normalize(v_ray);
+    float b = dot(rd, v_centre);
+    float h = b * b - dot(v_centre, v_centre) + v_radius * v_radius;
+    if (h < 0.0) discard;
+    float t = b - sqrt(h);
+    vec3 p = rd * t;
+    vec3 n = (p - v_centre) / v_radius;
+    if (-p.z < u_near) {
+        // The section cuts this sphere: show the flat cut face where the ray
+        // meets the near plane inside the sphere.
+        float tb = b + sqrt(h);
+        if (-(rd * tb).z < u_near) discard;
+        p = rd * (u_near * 1.0001 / -rd.z);
+        n = vec3(0.0, 0.0, 1.0);
+    }
+    vec4 clip = u_proj * vec4(p, 1.0);
+    gl_FragDepth = clamp(clip.z / clip.w * 0.5 + 0.5, 0.0, 1.0);
+    o_albedo = v_colour;
+    o_normal = vec4(n * 0.5 + 0.5, 1.0);
+    o_ids = v_ids;
+}

@@ -1,0 +1,72 @@
+#version 330 core
+// Sphere impostors: one camera-facing quad per instance, large enough to
+// hold the sphere's silhouette; the fragment shader ray-casts the sphere.
+// Positions are relative to the camera (u_origin) so that precision holds
+// from the whole nucleus down to atoms.
+layout(location = 0) in vec4 a_sphere;   // xyz centre (nm, nucleus frame), w radius
+layout(location = 1) in uvec2 a_ids;     // parent index, chromosome index
+
+uniform mat4 u_view;        // rotation only: camera-relative
+uniform mat4 u_proj;
+uniform vec3 u_origin;      // camera position, nm
+uniform float u_near, u_far;
+uniform uint u_base;        // global index of instance 0 of this draw
+uniform bool u_mask_parent; // mask id: the parent (else the element itself)
+uniform int u_colouring;    // 0 single, 1 chromosome
+uniform int u_colouring_to;
+uniform float u_colour_mix;
+uniform vec3 u_single;
+uniform vec3 u_palette[48];
+uniform uvec2 u_highlight;  // [begin, end) of global indices drawn lighter
+uniform float u_highlight_amount;
+uniform uvec2 u_scope;      // [begin, end) of the layer's scope (for the end fade)
+uniform float u_fade;       // elements over which each end fades (0: none)
+
+out vec3 v_centre;
+out vec3 v_ray;
+out float v_radius;
+flat out vec4 v_colour;
+flat out uvec2 v_ids;
+
+vec3 colour_for(int mode, uint chrom) {
+    if (mode == 1) return u_palette[chrom % 48u];
+    return u_single;
+}
+
+void main() {
+    uint id = u_base + uint(gl_InstanceID);
+    vec3 c = (u_view * vec4(a_sphere.xyz - u_origin, 1.0)).xyz;
+    float r = a_sphere.w;
+    v_centre = c;
+    v_radius = r;
+    vec3 col = mix(colour_for(u_colouring, a_ids.y), colour_for(u_colouring_to, a_ids.y), u_colour_mix);
+    if (id >= u_highlight.x && id < u_highlight.y) col = mix(col, vec3(1.0), u_highlight_amount);
+    float alpha = 1.0;
+    if (u_fade > 0.0) {
+        float from_start = float(id - u_scope.x), to_end = float(u_scope.y - 1u - id);
+        alpha = smoothstep(0.0, u_fade, from_start) * smoothstep(0.0, u_fade, to_end);
+    }
+    v_colour = vec4(col, alpha);
+    v_ids = uvec2(id, u_mask_parent ? a_ids.x : id);
+    // Billboard in the plane through the sphere's centre, facing the camera;
+    // the quad circumscribes the silhouette as seen in perspective.
+    vec3 to_cam = normalize(-c);
+    vec3 right = normalize(cross(abs(to_cam.y) < 0.99 ? vec3(0, 1, 0) : vec3(1, 0, 0), to_cam));
+    vec3 up = cross(to_cam, right);
+    float d = length(c);
+    float grow = d > r ? d / sqrt(max(d * d - r * r, 1e-12)) : 1.0;
+    const vec2 corners[4] = vec2[4](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(-1.0, 1.0), vec2(1.0, 1.0));
+    float k = r * grow * 1.02;
+    vec3 p = c + (right * corners[gl_VertexID].x + up * corners[gl_VertexID].y) * k;
+    // A sphere cut by the near plane (the section): push its quad behind the
+    // plane by scaling about the eye, which keeps its footprint on screen.
+    float zmin = 1e30;
+    for (int i = 0; i < 4; ++i) zmin = min(zmin, -(c + (right * corners[i].x + up * corners[i].y) * k).z);
+    p *= max(1.0, u_near * 1.001 / max(zmin, 1e-9));
+    v_ray = p;
+    gl_Position = u_proj * vec4(p, 1.0);
+    // Not drawn: spheres wholly in front of the near plane or behind the far
+    // plane (outside the section), spheres around the camera, faded ones.
+    if (-c.z + r < u_near || -c.z - r > u_far || d <= r * 1.001 || alpha <= 0.0)
+        gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
+}

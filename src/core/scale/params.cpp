@@ -1,0 +1,41 @@
+#include "core/scale/params.hpp"
+
+#include <fmt/format.h>
+
+namespace st::scale {
+
+const std::vector<ParamSpec>& param_specs() {
+    static const std::vector<ParamSpec> specs = {
+        {"flatten-begin", "embedding: where S(N) starts to flatten", &ScaleParams::flatten_begin, 0, 1},
+        {"flatten-end", "embedding: where S(N) is flat", &ScaleParams::flatten_end, 0, 1},
+        {"fade-in-begin", "embedding: where S(N+1) starts to appear", &ScaleParams::fade_in_begin, 0, 1},
+        {"fade-in-end", "embedding: where S(N+1) is opaque", &ScaleParams::fade_in_end, 0, 1},
+        {"fade-out-begin", "embedding: where S(N) starts to fade out", &ScaleParams::fade_out_begin, 0, 1},
+        {"fade-out-end", "embedding: where S(N) is gone", &ScaleParams::fade_out_end, 0, 1},
+        {"colour-begin", "colour change: where the new colours start", &ScaleParams::colour_begin, 0, 1},
+        {"colour-end", "colour change: where the new colours are complete", &ScaleParams::colour_end, 0, 1},
+        {"highlight", "lightening of what will be in focus next", &ScaleParams::highlight, 0, 1},
+        {"strand-fade", "part of the focus strand faded at each end", &ScaleParams::strand_fade, 0, 0.5},
+        {"strand-fibers", "fibers in the focus strand", &ScaleParams::strand_fibers, 1, 51},
+        {"ssao-radius", "SSAO radius in element radii", &ScaleParams::ssao_radius, 0.1, 20},
+        {"ssao-samples", "SSAO samples per pixel", &ScaleParams::ssao_samples, 1, 64},
+        {"ssao-strength", "SSAO darkening", &ScaleParams::ssao_strength, 0, 4},
+        {"fov", "vertical field of view, degrees", &ScaleParams::fov_deg, 5, 120},
+        {"azimuth", "view direction around the vertical axis, degrees", &ScaleParams::azimuth_deg, -360, 360},
+        {"elevation", "view direction above the horizon, degrees", &ScaleParams::elevation_deg, -89, 89},
+    };
+    return specs;
+}
+
+std::string check(const ScaleParams& p) {
+    for (const auto& s : param_specs()) {
+        const double v = p.*(s.field);
+        if (!(v >= s.min && v <= s.max)) return fmt::format("{} = {} is outside [{}, {}]", s.name, v, s.min, s.max);
+    }
+    if (p.flatten_begin > p.flatten_end || p.fade_in_begin > p.fade_in_end || p.fade_out_begin > p.fade_out_end ||
+        p.colour_begin > p.colour_end)
+        return "each phase must begin before it ends";
+    return {};
+}
+
+}  // namespace st::scale

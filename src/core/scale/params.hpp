@@ -1,0 +1,41 @@
+// The tunable parameters of the scale model, each declared once with its
+// default and range; the CLI (and later the viewer's UI) list them from
+// param_specs(), so a new parameter appears everywhere by being added here.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace st::scale {
+
+struct ScaleParams {
+    // Visual scale embedding S(N) -> S(N+1), as fractions of the transition:
+    double flatten_begin = 0.00, flatten_end = 0.35;    // S(N) goes from SSAO-shaded to flat
+    double fade_in_begin = 0.30, fade_in_end = 0.70;    // S(N+1) appears inside its parents
+    double fade_out_begin = 0.65, fade_out_end = 1.00;  // S(N) disappears
+    // Colour-change transitions (nucleosomes -> nucleotides, detail -> atoms):
+    double colour_begin = 0.35, colour_end = 0.75;
+    // Lightening of what will be in focus next (0: off).
+    double highlight = 0.22;
+    // Part of the focus strand over which each of its ends fades out.
+    double strand_fade = 0.15;
+    // Fibers in the focus strand (the paper: the focus fiber and two on each side).
+    double strand_fibers = 5;
+    // SSAO: radius in units of the layer's element radius, sample count, strength.
+    double ssao_radius = 2.5, ssao_samples = 16, ssao_strength = 1.0;
+    // Camera: vertical field of view, and the view direction (degrees).
+    double fov_deg = 40, azimuth_deg = 25, elevation_deg = 20;
+};
+
+struct ParamSpec {
+    const char* name;
+    const char* help;
+    double ScaleParams::*field;
+    double min, max;
+};
+
+const std::vector<ParamSpec>& param_specs();
+// Checks every parameter against its range and the phase order; "" or the problem.
+std::string check(const ScaleParams& p);
+
+}  // namespace st::scale

@@ -1,0 +1,427 @@
+// Renderer: instance buffers per level and scope, culling against the view
+// at the granularity of parent elements, and the per-layer passes.
+#include "render/renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cmath>
+#include <cstdlib>
+#include <epoxy/gl.h>
+#include <fmt/format.h>
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <map>
+#include <optional>
+
+#include "render/context.hpp"
+#include "render/gl_util.hpp"
+
+namespace st::render {
+namespace {
+
+struct Instance {
+    float x, y, z, r;
+    uint32_t parent, chrom;
+};
+static_assert(sizeof(Instance) == 24);
+
+// Instance data of one scope range of one level, uploaded once.
+struct ScopeBuffer {
+    GLuint vbo = 0;
+    uint32_t begin = 0, end = 0;
+};
+
+struct GBuffer {
+    GLuint fbo = 0, albedo = 0, normal = 0, ids = 0, depth = 0;
+};
+
+GLuint make_texture(GLenum internal, GLenum format, GLenum type, int w, int h, GLint filter) {
+    GLuint t = 0;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal), w, h, 0, format, type, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return t;
+}
+
+void check_fbo(const char* what) {
+    const GLenum s = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (s != GL_FRAMEBUFFER_COMPLETE) throw GlError(fmt::format("{}: framebuffer incomplete (0x{:x})", what, s));
+}
+
+std::array<float, 3> hsv(float h, float s, float v) {
+    h = std::fmod(h, 1.0f) * 6.0f;
+    const int i = static_cast<int>(h);
+    const float f = h - static_cast<float>(i), p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
+    switch (i % 6) {
+        case 0: return {v, t, p};
+        case 1: return {q, v, p};
+        case 2: return {p, v, t};
+        case 3: return {p, q, v};
+        case 4: return {t, p, v};
+        default: return {v, p, q};
+    }
+}
+
+}  // namespace
+
+std::array<float, 3> chromosome_colour(const std::string& name, uint16_t copy_index) {
+    // chr1..chr22, X, Y spread around the hue circle by the golden ratio.
+    std::string s = name.rfind("chr", 0) == 0 ? name.substr(3) : name;
+    int k = 0;
+    if (s == "X") k = 23;
+    else if (s == "Y") k = 24;
+    else if (!s.empty() && std::all_of(s.begin(), s.end(), ::isdigit)) k = std::stoi(s);
+    else for (char c : s) k = k * 31 + c;
+    const float hue = std::fmod(0.07f + 0.618034f * static_cast<float>(k), 1.0f);
+    const float sat = (k % 3 == 0) ? 0.55f : (k % 3 == 1 ? 0.68f : 0.45f);
+    return hsv(hue, sat, copy_index % 2 ? 0.80f : 0.93f);
+}
+
+std::array<float, 3> nucleus_colour() { return {0.78f, 0.74f, 0.86f}; }
+
+struct Renderer::Impl {
+    int w, h;
+    std::optional<HeadlessContext> ctx;
+    const Genome* genome = nullptr;
+    std::map<std::tuple<int, uint32_t, uint32_t>, ScopeBuffer> buffers;
+    GBuffer gbuf[2];
+    GLuint ao_fbo = 0, ao_tex = 0, accum_fbo = 0, accum_tex = 0;
+    GLuint vao = 0, screen_vao = 0;
+    GLuint sphere_prog = 0, ssao_prog = 0, composite_prog = 0;
+    int last_gbuf = -1;
+    LevelId last_level = LevelId::Chromosome;
+    std::vector<float> palette;  // 48 rgb
+    // ST_RENDER_PROFILE=1: finish and time each pass (for tuning, not for benchmarks).
+    bool profile = std::getenv("ST_RENDER_PROFILE") != nullptr;
+    std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+    void mark(const char* what) {
+        if (!profile) return;
+        glFinish();
+        const auto t = std::chrono::steady_clock::now();
+        std::fprintf(stderr, "  %-10s %7.1f ms\n", what, std::chrono::duration<double, std::milli>(t - t0).count());
+        t0 = t;
+    }
+
+    int ao_w() const { return std::max(1, w / 2); }
+    int ao_h() const { return std::max(1, h / 2); }
+
+    Impl(int width, int height, bool headless) : w(width), h(height) {
+        if (w < 1 || h < 1 || w > 16384 || h > 16384) throw std::invalid_argument("render size out of range");
+        if (headless) {
+            // llvmpipe is fastest with one thread per core on these machines.
+            ::setenv("LP_NUM_THREADS", "2", 0);
+            ctx.emplace();
+        }
+        sphere_prog = make_program("sphere.vert", "sphere.frag");
+        ssao_prog = make_program("screen.vert", "ssao.frag");
+        composite_prog = make_program("screen.vert", "composite.frag");
+        glGenVertexArrays(1, &vao);
+        glGenVertexArrays(1, &screen_vao);
+        for (auto& g : gbuf) {
+            glGenFramebuffers(1, &g.fbo);
+            glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
+            g.albedo = make_texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, w, h, GL_NEAREST);
+            g.normal = make_texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, w, h, GL_NEAREST);
+            g.ids = make_texture(GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT, w, h, GL_NEAREST);
+            g.depth = make_texture(GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT, w, h, GL_NEAREST);
+            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g.albedo, 0);
+            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, g.normal, 0);
+            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, g.ids, 0);
+            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, g.depth, 0);
+            const GLenum bufs[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+            glDrawBuffers(3, bufs);
+            check_fbo("layer G-buffer");
+        }
+        glGenFramebuffers(1, &ao_fbo);
+        glBindFramebuffer(GL_FRAMEBUFFER, ao_fbo);
+        // SSAO at half resolution, smoothed when the composite samples it.
+        ao_tex = make_texture(GL_R8, GL_RED, GL_UNSIGNED_BYTE, ao_w(), ao_h(), GL_LINEAR);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, ao_tex, 0);
+        check_fbo("SSAO target");
+        glGenFramebuffers(1, &accum_fbo);
+        glBindFramebuffer(GL_FRAMEBUFFER, accum_fbo);
+        accum_tex = make_texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, w, h, GL_NEAREST);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, accum_tex, 0);
+        check_fbo("frame");
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        check_gl("renderer setup");
+    }
+
+    ~Impl() {
+        for (auto& [k, b] : buffers) glDeleteBuffers(1, &b.vbo);
+        for (auto& g : gbuf) {
+            const GLuint t[4] = {g.albedo, g.normal, g.ids, g.depth};
+            glDeleteTextures(4, t);
+            glDeleteFramebuffers(1, &g.fbo);
+        }
+        glDeleteTextures(1, &ao_tex);
+        glDeleteTextures(1, &accum_tex);
+        glDeleteFramebuffers(1, &ao_fbo);
+        glDeleteFramebuffers(1, &accum_fbo);
+        glDeleteVertexArrays(1, &vao);
+        glDeleteVertexArrays(1, &screen_vao);
+        glDeleteProgram(sphere_prog);
+        glDeleteProgram(ssao_prog);
+        glDeleteProgram(composite_prog);
+    }
+
+    const ScopeBuffer& scope_buffer(LevelId l, Range r) {
+        const auto key = std::make_tuple(static_cast<int>(l), r.begin, r.end);
+        auto it = buffers.find(key);
+        if (it != buffers.end()) return it->second;
+        const Genome& g = *genome;
+        const Level& lv = g.level(l);
+        std::vector<Instance> data(r.size());
+        for (uint32_t i = r.begin; i < r.end; ++i) {
+            const Vec3 p = lv.pos[i];
+            data[i - r.begin] = {p.x, p.y, p.z, lv.radius_of(i), l == LevelId::Chromosome ? i : lv.parent[i],
+                                 chromosome_of(g, l, i)};
+        }
+        ScopeBuffer b{0, r.begin, r.end};
+        glGenBuffers(1, &b.vbo);
+        glBindBuffer(GL_ARRAY_BUFFER, b.vbo);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(Instance)), data.data(), GL_STATIC_DRAW);
+        check_gl("instance upload");
+        return buffers.emplace(key, b).first->second;
+    }
+
+    // Runs of elements whose parent's bounding sphere meets the view frustum.
+    std::vector<Range> visible_runs(LevelId l, Range r, const glm::dmat4& view, double tan_y, double tan_x,
+                                    double near_nm, double far_nm, const glm::dvec3& eye) {
+        const Genome& g = *genome;
+        std::vector<Range> runs;
+        if (r.size() == 0) return runs;
+        auto sphere_visible = [&](Vec3 c, double rad) {
+            const glm::dvec3 v = glm::dvec3(view * glm::dvec4(glm::dvec3(c.x, c.y, c.z) - eye, 1.0));
+            const double z = -v.z;
+            if (z + rad < near_nm || z - rad > far_nm) return false;
+            const double ky = std::sqrt(1 + tan_y * tan_y), kx = std::sqrt(1 + tan_x * tan_x);
+            if (std::abs(v.y) - z * tan_y > rad * ky) return false;
+            if (std::abs(v.x) - z * tan_x > rad * kx) return false;
+            return true;
+        };
+        auto add = [&](uint32_t a, uint32_t b) {
+            if (a >= b) return;
+            if (!runs.empty() && runs.back().end == a) runs.back().end = b;
+            else runs.push_back({a, b});
+        };
+        if (l == LevelId::Chromosome) {
+            for (uint32_t i = r.begin; i < r.end; ++i)
+                if (sphere_visible(g.levels[0].pos[i], g.levels[0].radius_of(i))) add(i, i + 1);
+            return runs;
+        }
+        const auto up = static_cast<LevelId>(static_cast<int>(l) - 1);
+        const Level& lv = g.level(l);
+        const auto& bounds = g.bounds[static_cast<int>(up)];
+        const Level& ul = g.level(up);
+        for (uint32_t p = lv.parent[r.begin]; p <= lv.parent[r.end - 1]; ++p) {
+            const Range kids = children(g, up, p);
+            const uint32_t a = std::max(kids.begin, r.begin), b = std::min(kids.end, r.end);
+            const Vec3 c = bounds.centre.empty() ? ul.pos[p] : bounds.centre[p];
+            const double rad = bounds.radius.empty() ? ul.radius_of(p) : bounds.radius[p];
+            if (sphere_visible(c, rad)) add(a, b);
+        }
+        return runs;
+    }
+};
+
+Renderer::Renderer(int width, int height, bool headless) : impl_(std::make_unique<Impl>(width, height, headless)) {}
+Renderer::~Renderer() = default;
+int Renderer::width() const { return impl_->w; }
+int Renderer::height() const { return impl_->h; }
+std::string Renderer::gl_description() const {
+    return impl_->ctx ? impl_->ctx->description() : std::string(reinterpret_cast<const char*>(glGetString(GL_VERSION)));
+}
+
+void Renderer::set_genome(const Genome* g) {
+    for (auto& [k, b] : impl_->buffers) glDeleteBuffers(1, &b.vbo);
+    impl_->buffers.clear();
+    impl_->genome = g;
+    impl_->palette.assign(48 * 3, 0.5f);
+    if (!g) return;
+    for (size_t i = 0; i < g->chromosomes.size() && i < 48; ++i) {
+        const auto c = chromosome_colour(g->chromosomes[i].name, g->chromosomes[i].copy_index);
+        std::copy(c.begin(), c.end(), impl_->palette.begin() + static_cast<long>(3 * i));
+    }
+}
+
+FrameStats Renderer::draw(const plan::RenderPlan& plan, const scale::ScaleParams& params) {
+    Impl& m = *impl_;
+    if (!m.genome) throw std::logic_error("Renderer::draw without a genome");
+    FrameStats stats;
+    const plan::Camera& cam = plan.camera;
+    const glm::dvec3 eye(cam.eye.x, cam.eye.y, cam.eye.z), target(cam.target.x, cam.target.y, cam.target.z),
+        up(cam.up.x, cam.up.y, cam.up.z);
+    // Camera-relative: the view matrix has no translation; positions are
+    // shifted by the eye (u_origin) in the shader.
+    const glm::dmat4 view = glm::lookAt(glm::dvec3(0), target - eye, up);
+    const double aspect = static_cast<double>(m.w) / m.h;
+    const glm::mat4 proj = glm::perspective(glm::radians(static_cast<float>(cam.fov_deg)), static_cast<float>(aspect),
+                                            static_cast<float>(cam.near_nm), static_cast<float>(cam.far_nm));
+    const glm::mat4 viewf(view);
+    const double tan_y = std::tan(glm::radians(cam.fov_deg) / 2), tan_x = tan_y * aspect;
+
+    m.mark("start");
+    glViewport(0, 0, m.w, m.h);
+    glBindFramebuffer(GL_FRAMEBUFFER, m.accum_fbo);
+    glClearColor(1, 1, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    m.last_gbuf = -1;
+
+    int drawn = 0;
+    for (size_t li = 0; li < plan.layers.size(); ++li) {
+        const plan::Layer& layer = plan.layers[li];
+        if (layer.needs_template) {
+            stats.skipped.push_back(fmt::format("{}: needs the nucleosome template", scale::info(layer.semantic).name));
+            continue;
+        }
+        const int gi = drawn % 2;
+        const GBuffer& G = m.gbuf[gi];
+        glBindFramebuffer(GL_FRAMEBUFFER, G.fbo);
+        const float zero[4] = {0, 0, 0, 0};
+        const GLuint none[4] = {0xFFFFFFFFu, 0xFFFFFFFFu, 0, 0};
+        glClearBufferfv(GL_COLOR, 0, zero);
+        glClearBufferfv(GL_COLOR, 1, zero);
+        glClearBufferuiv(GL_COLOR, 2, none);
+        glClearDepth(1.0);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glDisable(GL_BLEND);
+
+        glUseProgram(m.sphere_prog);
+        const GLuint sp = m.sphere_prog;
+        glUniformMatrix4fv(glGetUniformLocation(sp, "u_view"), 1, GL_FALSE, glm::value_ptr(viewf));
+        glUniformMatrix4fv(glGetUniformLocation(sp, "u_proj"), 1, GL_FALSE, glm::value_ptr(proj));
+        // (u_near is shared by the vertex and fragment stages of the sphere program)
+        glUniform3f(glGetUniformLocation(sp, "u_origin"), static_cast<float>(eye.x), static_cast<float>(eye.y), static_cast<float>(eye.z));
+        glUniform1f(glGetUniformLocation(sp, "u_near"), static_cast<float>(cam.near_nm));
+        glUniform1f(glGetUniformLocation(sp, "u_far"), static_cast<float>(cam.far_nm));
+        glUniform1i(glGetUniformLocation(sp, "u_mask_parent"), layer.mask_by_parent ? 1 : 0);
+        auto mode = [](scale::Colouring c) { return c == scale::Colouring::Chromosome ? 1 : 0; };
+        glUniform1i(glGetUniformLocation(sp, "u_colouring"), mode(layer.colouring));
+        glUniform1i(glGetUniformLocation(sp, "u_colouring_to"), mode(layer.colouring_to));
+        glUniform1f(glGetUniformLocation(sp, "u_colour_mix"), layer.colour_mix);
+        const auto nc = nucleus_colour();
+        glUniform3f(glGetUniformLocation(sp, "u_single"), nc[0], nc[1], nc[2]);
+        glUniform3fv(glGetUniformLocation(sp, "u_palette"), 48, m.palette.data());
+        const Range hl = layer.highlight.empty() ? Range{0, 0} : layer.highlight.front();
+        glUniform2ui(glGetUniformLocation(sp, "u_highlight"), hl.begin, hl.end);
+        glUniform1f(glGetUniformLocation(sp, "u_highlight_amount"), layer.highlight_amount);
+        glUniform1f(glGetUniformLocation(sp, "u_fade"), static_cast<float>(layer.fade_ends));
+        glBindVertexArray(m.vao);
+        for (const Range& scope : layer.ranges) {
+            if (scope.size() == 0) continue;
+            glUniform2ui(glGetUniformLocation(sp, "u_scope"), scope.begin, scope.end);
+            const ScopeBuffer& buf = m.scope_buffer(layer.instances, scope);
+            glBindBuffer(GL_ARRAY_BUFFER, buf.vbo);
+            for (const Range& run : m.visible_runs(layer.instances, scope, view, tan_y, tan_x, cam.near_nm, cam.far_nm, eye)) {
+                const auto offset = static_cast<uintptr_t>(run.begin - buf.begin) * sizeof(Instance);
+                glEnableVertexAttribArray(0);
+                glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, sizeof(Instance), reinterpret_cast<const void*>(offset));
+                glVertexAttribDivisor(0, 1);
+                glEnableVertexAttribArray(1);
+                glVertexAttribIPointer(1, 2, GL_UNSIGNED_INT, sizeof(Instance), reinterpret_cast<const void*>(offset + 16));
+                glVertexAttribDivisor(1, 1);
+                glUniform1ui(glGetUniformLocation(sp, "u_base"), run.begin);
+                glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(run.size()));
+                stats.spheres += run.size();
+                ++stats.draws;
+            }
+        }
+        check_gl("sphere pass");
+        m.mark("spheres");
+        glDisable(GL_DEPTH_TEST);
+
+        const bool use_ao = layer.flatten < 1.0f && params.ssao_strength > 0;
+        glBindVertexArray(m.screen_vao);
+        if (use_ao) {
+            glBindFramebuffer(GL_FRAMEBUFFER, m.ao_fbo);
+            glViewport(0, 0, m.ao_w(), m.ao_h());
+            glUseProgram(m.ssao_prog);
+            glActiveTexture(GL_TEXTURE0);
+            glBindTexture(GL_TEXTURE_2D, G.normal);
+            glUniform1i(glGetUniformLocation(m.ssao_prog, "u_normal"), 0);
+            glActiveTexture(GL_TEXTURE1);
+            glBindTexture(GL_TEXTURE_2D, G.depth);
+            glUniform1i(glGetUniformLocation(m.ssao_prog, "u_depth"), 1);
+            glUniform2f(glGetUniformLocation(m.ssao_prog, "u_near_far"), static_cast<float>(cam.near_nm), static_cast<float>(cam.far_nm));
+            glUniformMatrix4fv(glGetUniformLocation(m.ssao_prog, "u_proj"), 1, GL_FALSE, glm::value_ptr(proj));
+            glUniform2f(glGetUniformLocation(m.ssao_prog, "u_tan_half"), static_cast<float>(tan_x), static_cast<float>(tan_y));
+            glUniform1f(glGetUniformLocation(m.ssao_prog, "u_radius"), layer.ssao_radius_nm);
+            glUniform1i(glGetUniformLocation(m.ssao_prog, "u_samples"), static_cast<int>(params.ssao_samples));
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+            glViewport(0, 0, m.w, m.h);
+            check_gl("SSAO pass");
+            m.mark("ssao");
+        }
+
+        glBindFramebuffer(GL_FRAMEBUFFER, m.accum_fbo);
+        glEnable(GL_BLEND);
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        const GLuint cp = m.composite_prog;
+        glUseProgram(cp);
+        const bool masked = layer.mask_layer >= 0 && m.last_gbuf >= 0;
+        const GLuint textures[5] = {G.albedo, G.normal, m.ao_tex, G.ids, masked ? m.gbuf[m.last_gbuf].ids : G.ids};
+        const char* names[5] = {"u_albedo", "u_normal", "u_ao", "u_ids", "u_mask_ids"};
+        for (int t = 0; t < 5; ++t) {
+            glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + t));
+            glBindTexture(GL_TEXTURE_2D, textures[t]);
+            glUniform1i(glGetUniformLocation(cp, names[t]), t);
+        }
+        glUniform1i(glGetUniformLocation(cp, "u_use_ao"), use_ao ? 1 : 0);
+        glUniform1i(glGetUniformLocation(cp, "u_masked"), masked ? 1 : 0);
+        glUniform1i(glGetUniformLocation(cp, "u_outline"), layer.outline ? 1 : 0);
+        glUniform1f(glGetUniformLocation(cp, "u_flatten"), layer.flatten);
+        glUniform1f(glGetUniformLocation(cp, "u_opacity"), layer.opacity);
+        glUniform1f(glGetUniformLocation(cp, "u_ao_strength"), static_cast<float>(std::min(1.0, params.ssao_strength)));
+        glUniform3f(glGetUniformLocation(cp, "u_outline_colour"), 0.25f, 0.22f, 0.30f);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glDisable(GL_BLEND);
+        check_gl("composite pass");
+        m.mark("composite");
+        m.last_gbuf = gi;
+        m.last_level = layer.instances;
+        ++drawn;
+        ++stats.layers;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    check_gl("frame");
+    return stats;
+}
+
+Image Renderer::read_image() {
+    Impl& m = *impl_;
+    Image img{m.w, m.h, std::vector<uint8_t>(static_cast<size_t>(m.w) * m.h * 4)};
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m.accum_fbo);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    std::vector<uint8_t> tmp(img.rgba.size());
+    glReadPixels(0, 0, m.w, m.h, GL_RGBA, GL_UNSIGNED_BYTE, tmp.data());
+    check_gl("read image");
+    const size_t row = static_cast<size_t>(m.w) * 4;
+    for (int y = 0; y < m.h; ++y)
+        std::copy_n(tmp.data() + static_cast<size_t>(m.h - 1 - y) * row, row, img.rgba.data() + static_cast<size_t>(y) * row);
+    return img;
+}
+
+Renderer::Pick Renderer::pick(int x, int y) {
+    Impl& m = *impl_;
+    Pick p;
+    if (m.last_gbuf < 0 || x < 0 || y < 0 || x >= m.w || y >= m.h) return p;
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m.gbuf[m.last_gbuf].fbo);
+    glReadBuffer(GL_COLOR_ATTACHMENT2);
+    GLuint ids[2] = {0xFFFFFFFFu, 0};
+    glReadPixels(x, m.h - 1 - y, 1, 1, GL_RG_INTEGER, GL_UNSIGNED_INT, ids);
+    check_gl("pick");
+    if (ids[0] == 0xFFFFFFFFu) return p;
+    return {true, m.last_level, ids[0]};
+}
+
+}  // namespace st::render
