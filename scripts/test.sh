@@ -15,7 +15,7 @@ ctest --preset ci -j "$jobs"
 echo "== build and test under ASan + UBSan"
 cmake --preset ci-asan >/dev/null
 cmake --build --preset ci-asan -j "$jobs"
-ctest --preset ci-asan -j "$jobs"
+ctest --preset ci-asan -j "$jobs" -LE gl   # GL tests run in the first build: Mesa under ASan is slow and leaks by design
 
 echo "== fuzz the text readers"
 cmake --preset fuzz >/dev/null

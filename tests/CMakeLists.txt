@@ -6,7 +6,8 @@ add_executable(st_tests
   core/io/native_test.cpp
   core/io/gss_test.cpp
   core/io/tdg_test.cpp
-  core/io/malformed_test.cpp)
+  core/io/malformed_test.cpp
+  core/plan/plan_test.cpp)
 target_link_libraries(st_tests PRIVATE st_core st_warnings_base GTest::gtest_main)
 target_compile_definitions(st_tests PRIVATE
   ST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -21,3 +22,13 @@ add_test(NAME cli.end_to_end
 # The core may not include graphics or window headers.
 add_test(NAME layering.core_has_no_gl
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.sh ${PROJECT_SOURCE_DIR})
+
+# GL tests: headless renders compared with goldens (label "gl").
+if(ST_RENDER)
+  add_executable(st_gl_tests render/golden_test.cpp)
+  target_link_libraries(st_gl_tests PRIVATE st_render st_core st_warnings_base GTest::gtest_main PkgConfig::EPOXY)
+  target_compile_definitions(st_gl_tests PRIVATE
+    ST_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+    ST_GOLDEN_OUT_DEFAULT="${CMAKE_BINARY_DIR}/golden-out")
+  gtest_discover_tests(st_gl_tests TEST_PREFIX "gl." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl TIMEOUT 600)
+endif()

@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.hpp"
+#include "render_commands.hpp"
 #include "core/io/error.hpp"
 
 int main(int argc, char** argv) {
@@ -18,6 +19,9 @@ int main(int argc, char** argv) {
     st::cli::add_generate(app, action);
     st::cli::add_info(app, action);
     st::cli::add_convert(app, action);
+    st::cli::add_plan(app, action);
+    st::cli::add_render(app, action);
+    st::cli::add_tour(app, action);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

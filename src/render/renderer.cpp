@@ -54,33 +54,24 @@ void check_fbo(const char* what) {
     if (s != GL_FRAMEBUFFER_COMPLETE) throw GlError(fmt::format("{}: framebuffer incomplete (0x{:x})", what, s));
 }
 
-std::array<float, 3> hsv(float h, float s, float v) {
-    h = std::fmod(h, 1.0f) * 6.0f;
-    const int i = static_cast<int>(h);
-    const float f = h - static_cast<float>(i), p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
-    switch (i % 6) {
-        case 0: return {v, t, p};
-        case 1: return {q, v, p};
-        case 2: return {p, v, t};
-        case 3: return {p, q, v};
-        case 4: return {t, p, v};
-        default: return {v, p, q};
-    }
-}
-
 }  // namespace
 
 std::array<float, 3> chromosome_colour(const std::string& name, uint16_t copy_index) {
-    // chr1..chr22, X, Y spread around the hue circle by the golden ratio.
+    // One distinguishable, illustration-friendly colour per chromosome name
+    // (chr1..chr22, X, Y); the second copy is a little darker.
+    static constexpr uint8_t kPalette[24][3] = {
+        {230, 120, 100}, {240, 170, 80},  {230, 210, 100}, {160, 200, 90},  {90, 180, 110},  {80, 180, 170},
+        {90, 160, 220},  {110, 120, 210}, {160, 110, 200}, {210, 110, 180}, {200, 90, 110},  {180, 140, 100},
+        {120, 150, 80},  {70, 140, 140},  {100, 110, 160}, {150, 90, 140},  {230, 150, 150}, {170, 200, 170},
+        {250, 200, 150}, {140, 190, 230}, {190, 170, 230}, {210, 190, 120}, {240, 130, 60},  {120, 120, 120}};
     std::string s = name.rfind("chr", 0) == 0 ? name.substr(3) : name;
-    int k = 0;
-    if (s == "X") k = 23;
-    else if (s == "Y") k = 24;
-    else if (!s.empty() && std::all_of(s.begin(), s.end(), ::isdigit)) k = std::stoi(s);
-    else for (char c : s) k = k * 31 + c;
-    const float hue = std::fmod(0.07f + 0.618034f * static_cast<float>(k), 1.0f);
-    const float sat = (k % 3 == 0) ? 0.55f : (k % 3 == 1 ? 0.68f : 0.45f);
-    return hsv(hue, sat, copy_index % 2 ? 0.80f : 0.93f);
+    size_t k = 0;
+    if (s == "X") k = 22;
+    else if (s == "Y") k = 23;
+    else if (!s.empty() && s.size() <= 2 && std::all_of(s.begin(), s.end(), ::isdigit)) k = static_cast<size_t>(std::stoi(s) - 1) % 22;
+    else for (char c : s) k = (k * 31 + static_cast<unsigned char>(c)) % 24;
+    const float dim = copy_index % 2 ? 0.82f : 1.0f;
+    return {kPalette[k][0] / 255.f * dim, kPalette[k][1] / 255.f * dim, kPalette[k][2] / 255.f * dim};
 }
 
 std::array<float, 3> nucleus_colour() { return {0.78f, 0.74f, 0.86f}; }

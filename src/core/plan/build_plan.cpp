@@ -173,8 +173,10 @@ RenderPlan build_plan(const Genome& g, double s, double offset, const Focus& foc
                 break;
             }
         }
-        // What will be in focus next is drawn lighter.
-        const auto next_scope = scale::info(static_cast<Semantic>(std::min(static_cast<int>(sem) + 1, scale::kSemanticCount - 1))).scope;
+        // What will be in focus next: the next narrower scope along the journey.
+        Scope next_scope = row.scope;
+        for (int k2 = static_cast<int>(sem) + 1; k2 < scale::kSemanticCount && next_scope == row.scope; ++k2)
+            next_scope = scale::info(static_cast<Semantic>(k2)).scope;
         if (p.highlight > 0 && next_scope != row.scope) {
             if (next_scope == Scope::FocusChromosome)
                 l.highlight = {descendants(g, LevelId::Chromosome, focus.chromosome, l.instances)};

@@ -1,0 +1,245 @@
+// plan / render / tour. Thin: options in, core and renderer calls, files out.
+#include "render_commands.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fmt/format.h>
+#include <iostream>
+#include <memory>
+#include <spdlog/spdlog.h>
+
+#include "core/io/cache.hpp"
+#include "core/io/formats.hpp"
+#include "core/io/png.hpp"
+#include "core/plan/plan.hpp"
+#include "core/plan/plan_json.hpp"
+#include "core/synth/generator.hpp"
+#include "progress.hpp"
+#include "render/renderer.hpp"
+
+namespace st::cli {
+namespace {
+
+// The genome to show: a file, or the built-in genome (cached).
+struct Source {
+    std::string file;
+    std::string preset = "human";
+    uint64_t seed = 1;
+};
+
+Genome load_source(const Source& s) {
+    if (!s.file.empty()) {
+        io::ImportReport report;
+        Genome g = io::load_genome(s.file, std::nullopt, {}, report);
+        for (const auto& n : report.notes) spdlog::info("{}", n);
+        return g;
+    }
+    synth::GeneratorOptions o;
+    if (!synth::apply_preset(s.preset, o)) throw CLI::ValidationError("--preset", "unknown preset '" + s.preset + "'");
+    o.seed = s.seed;
+    auto r = io::cached_genome(synth::options_key(o), [&] {
+        ProgressBar bar("generating genome");
+        return synth::generate(o, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
+    });
+    if (!r.note.empty()) spdlog::info("{}", r.note);
+    return std::move(r.genome);
+}
+
+struct ViewOpts {
+    Source source;
+    std::string focus;
+    double offset = 0;
+    scale::ScaleParams params;
+};
+
+void add_view_options(CLI::App* c, ViewOpts& v) {
+    c->add_option("GENOME", v.source.file, "genome file (.stg, .gss, .3dg); none: the built-in genome");
+    c->add_option("--preset", v.source.preset, "built-in genome preset when no GENOME is given")->capture_default_str();
+    c->add_option("--seed", v.source.seed, "built-in genome seed")->capture_default_str();
+    c->add_option("--focus", v.focus, "focus chromosome or position: chr7, chr7:55000000, chr7#1 (second copy)");
+    c->add_option("--offset", v.offset, "scale offset: changes the representation, not the size on screen")
+        ->capture_default_str();
+    for (const auto& spec : scale::param_specs())
+        c->add_option(std::string("--") + spec.name, v.params.*(spec.field), spec.help)
+            ->capture_default_str()
+            ->check(CLI::Range(spec.min, spec.max));
+}
+
+// A scale given as a number (0..7) or a level name.
+double parse_scale(const std::string& text) {
+    if (auto s = scale::semantic_from_name(text)) return static_cast<double>(*s);
+    try {
+        size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used == text.size() && v >= 0 && v <= scale::kSemanticCount - 1) return v;
+    } catch (const std::exception&) {
+    }
+    std::string names;
+    for (const auto& r : scale::semantic_table()) names += std::string(names.empty() ? "" : ", ") + std::string(r.name);
+    throw CLI::ValidationError("scale", fmt::format("'{}' is neither a number from 0 to 7 nor a level ({})", text, names));
+}
+
+void parse_size(const std::string& s, int& w, int& h) {
+    if (std::sscanf(s.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16 || w > 8192 || h > 8192)
+        throw CLI::ValidationError("--size", "expected WIDTHxHEIGHT, e.g. 1280x720 (16 to 8192)");
+}
+
+plan::Focus focus_for(const Genome& g, const ViewOpts& v) {
+    try {
+        return plan::resolve_focus(g, v.focus.empty() ? plan::FocusSpec{} : plan::parse_focus(v.focus), v.params);
+    } catch (const std::invalid_argument& e) {
+        throw std::runtime_error(std::string("--focus: ") + e.what());
+    }
+}
+
+void check_params(const scale::ScaleParams& p) {
+    if (auto err = scale::check(p); !err.empty()) throw CLI::ValidationError("parameters", err);
+}
+
+}  // namespace
+
+void add_plan(CLI::App& app, Action& action) {
+    auto* c = app.add_subcommand("plan", "print the render plan of one point of the journey (what a frame draws)");
+    auto v = std::make_shared<ViewOpts>();
+    auto scale_text = std::make_shared<std::string>("nucleus");
+    auto json = std::make_shared<bool>(false);
+    add_view_options(c, *v);
+    c->add_option("--scale", *scale_text, "scale: 0..7 or a level name (nucleus, chromosome, ..., atoms)")->capture_default_str();
+    c->add_flag("--json", *json, "print JSON (the default is a short summary)");
+    c->callback([&action, v, scale_text, json] {
+        check_params(v->params);
+        const double s = parse_scale(*scale_text);
+        action = [v, s, json] {
+            const Genome g = load_source(v->source);
+            const auto p = plan::build_plan(g, s, v->offset, focus_for(g, *v), v->params);
+            if (*json) {
+                std::cout << plan::to_json(p, g) << "\n";
+                return 0;
+            }
+            std::cout << fmt::format("scale {:.3f}: {} (t = {:.2f}, {}), camera {:.0f} nm from the focus on {}\n", p.scale,
+                                     scale::info(p.level).name, p.t, scale::name(p.transition), p.camera.distance_nm,
+                                     g.chromosomes[p.focus.chromosome].name);
+            for (const auto& l : p.layers) {
+                uint64_t n = 0;
+                for (const auto& r : l.ranges) n += r.size();
+                std::cout << fmt::format("  layer {:<18} {:>9} {:<10} opacity {:.2f} flatten {:.2f}{}\n",
+                                         scale::info(l.semantic).name, n, level_name(l.instances), l.opacity, l.flatten,
+                                         l.mask_layer >= 0 ? " masked" : "");
+            }
+            for (const auto& n : p.notes) std::cout << "  note: " << n << "\n";
+            return 0;
+        };
+    });
+}
+
+void add_render(CLI::App& app, Action& action) {
+    auto* c = app.add_subcommand("render", "render a still at any point of the journey to a PNG");
+    auto v = std::make_shared<ViewOpts>();
+    auto scale_text = std::make_shared<std::string>("nucleus");
+    auto size = std::make_shared<std::string>("1920x1080");
+    auto out = std::make_shared<std::string>();
+    add_view_options(c, *v);
+    c->add_option("--scale", *scale_text, "scale: 0..7 or a level name")->capture_default_str();
+    c->add_option("--size", *size, "image size WIDTHxHEIGHT")->capture_default_str();
+    c->add_option("-o,--output", *out, "output PNG")->required();
+    c->callback([&action, v, scale_text, size, out] {
+        check_params(v->params);
+        const double s = parse_scale(*scale_text);
+        int w = 0, h = 0;
+        parse_size(*size, w, h);
+        action = [v, s, w, h, out] {
+            const Genome g = load_source(v->source);
+            const auto p = plan::build_plan(g, s, v->offset, focus_for(g, *v), v->params);
+            render::Renderer r(w, h);
+            r.set_genome(&g);
+            const auto stats = r.draw(p, v->params);
+            for (const auto& sk : stats.skipped) spdlog::warn("not drawn: {}", sk);
+            const auto img = r.read_image();
+            io::write_png(*out, img.width, img.height, img.rgba);
+            spdlog::info("wrote {} ({}x{}, scale {:.2f} = {}, {} spheres)", *out, w, h, p.scale, scale::info(p.level).name,
+                         stats.spheres);
+            return 0;
+        };
+    });
+}
+
+void add_tour(CLI::App& app, Action& action) {
+    auto* c = app.add_subcommand("tour", "render a smooth zoom toward the focus as a video (ffmpeg) or PNG frames");
+    auto v = std::make_shared<ViewOpts>();
+    auto from = std::make_shared<std::string>("nucleus");
+    auto to = std::make_shared<std::string>("fibers");
+    auto seconds = std::make_shared<double>(20);
+    auto fps = std::make_shared<int>(30);
+    auto size = std::make_shared<std::string>("1280x720");
+    auto out = std::make_shared<std::string>();
+    add_view_options(c, *v);
+    c->add_option("--from", *from, "start scale: 0..7 or a level name")->capture_default_str();
+    c->add_option("--to", *to, "end scale: 0..7 or a level name")->capture_default_str();
+    c->add_option("--seconds", *seconds, "length of the video")->capture_default_str()->check(CLI::Range(0.1, 3600.0));
+    c->add_option("--fps", *fps, "frames per second")->capture_default_str()->check(CLI::Range(1, 240));
+    c->add_option("--size", *size, "frame size WIDTHxHEIGHT")->capture_default_str();
+    c->add_option("-o,--output", *out, "output: a video (.mp4, .mkv, .webm) or a folder for PNG frames")->required();
+    c->callback([&action, v, from, to, seconds, fps, size, out] {
+        check_params(v->params);
+        const double s0 = parse_scale(*from), s1 = parse_scale(*to);
+        int w = 0, h = 0;
+        parse_size(*size, w, h);
+        const bool video = out->size() > 4 && (out->ends_with(".mp4") || out->ends_with(".mkv") || out->ends_with(".webm"));
+        if (video && (w % 2 || h % 2)) throw CLI::ValidationError("--size", "video frames need an even width and height");
+        action = [=] {
+            const Genome g = load_source(v->source);
+            const plan::Focus focus = focus_for(g, *v);
+            render::Renderer r(w, h);
+            r.set_genome(&g);
+            const int frames = std::max(1, static_cast<int>(std::lround(*seconds * *fps)));
+            FILE* pipe = nullptr;
+            std::string tmp;
+            if (video) {
+                if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0)
+                    throw std::runtime_error("tour: ffmpeg is not installed (apt-get install ffmpeg), or write PNG frames to a folder");
+                const std::string ext = out->substr(out->rfind('.'));
+                tmp = *out + ".tmp" + ext;
+                const std::string cmd = fmt::format(
+                    "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgba -s {}x{} -r {} -i - -c:v libx264 -pix_fmt yuv420p "
+                    "-crf 20 '{}'",
+                    w, h, *fps, tmp);
+                pipe = ::popen(cmd.c_str(), "w");
+                if (!pipe) throw std::runtime_error("tour: cannot start ffmpeg");
+            } else {
+                std::filesystem::create_directories(*out);
+            }
+            ProgressBar bar(fmt::format("rendering {} frames", frames));
+            for (int f = 0; f < frames; ++f) {
+                // Constant zoom speed (scale is log-distance), eased at both ends.
+                const double u = frames > 1 ? static_cast<double>(f) / (frames - 1) : 0.0;
+                const double e = u * u * (3 - 2 * u);
+                const auto p = plan::build_plan(g, s0 + (s1 - s0) * e, v->offset, focus, v->params);
+                r.draw(p, v->params);
+                const auto img = r.read_image();
+                if (pipe) {
+                    if (std::fwrite(img.rgba.data(), 1, img.rgba.size(), pipe) != img.rgba.size()) {
+                        ::pclose(pipe);
+                        std::remove(tmp.c_str());
+                        throw std::runtime_error("tour: ffmpeg stopped reading frames");
+                    }
+                } else {
+                    io::write_png(fmt::format("{}/frame_{:05d}.png", *out, f), img.width, img.height, img.rgba);
+                }
+                bar.update(static_cast<uint64_t>(f + 1), static_cast<uint64_t>(frames));
+            }
+            bar.finish();
+            if (pipe) {
+                if (::pclose(pipe) != 0) {
+                    std::remove(tmp.c_str());
+                    throw std::runtime_error("tour: ffmpeg failed");
+                }
+                std::filesystem::rename(tmp, *out);
+            }
+            spdlog::info("wrote {} ({} frames, {}x{} at {} fps, scale {:.2f} to {:.2f})", *out, frames, w, h, *fps, s0, s1);
+            return 0;
+        };
+    });
+}
+
+}  // namespace st::cli
