@@ -1,10 +1,18 @@
 #!/usr/bin/env bash
 # The main job on a fresh Debian 12 machine: install what is missing, build
-# the release, and show the built-in human genome (generated once, then
-# loaded from the cache).
+# the release, show the built-in human genome (generated once, then loaded
+# from the cache), and render a still of the nucleus and a tour that zooms
+# from the whole nucleus into one chromosome's fibers.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release
-./build/release/scaletrotter info "$@"
+st=./build/release/scaletrotter
+mkdir -p output
+$st info
+$st render --scale nucleus --size 1920x1080 -o output/nucleus.png
+$st tour --from nucleus --to fibers --focus chr7 --seconds 10 --fps 24 --size 1280x720 -o output/tour.mp4
+echo
+echo "still: $(pwd)/output/nucleus.png"
+echo "tour:  $(pwd)/output/tour.mp4"

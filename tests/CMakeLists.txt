@@ -32,3 +32,8 @@ if(ST_RENDER)
     ST_GOLDEN_OUT_DEFAULT="${CMAKE_BINARY_DIR}/golden-out")
   gtest_discover_tests(st_gl_tests TEST_PREFIX "gl." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl TIMEOUT 600)
 endif()
+if(ST_RENDER)
+  add_test(NAME gl.cli_render
+    COMMAND ${CMAKE_COMMAND} -E env ST_BIN=$<TARGET_FILE:scaletrotter> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_render_test.sh)
+  set_tests_properties(gl.cli_render PROPERTIES LABELS gl TIMEOUT 600)
+endif()

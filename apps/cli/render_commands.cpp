@@ -201,7 +201,7 @@ void add_tour(CLI::App& app, Action& action) {
                 const std::string ext = out->substr(out->rfind('.'));
                 tmp = *out + ".tmp" + ext;
                 const std::string cmd = fmt::format(
-                    "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgba -s {}x{} -r {} -i - -c:v libx264 -pix_fmt yuv420p "
+                    "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgba -s {}x{} -r {} -i - -c:v libx264 -preset veryfast -pix_fmt yuv420p "
                     "-crf 20 '{}'",
                     w, h, *fps, tmp);
                 pipe = ::popen(cmd.c_str(), "w");

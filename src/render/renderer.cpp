@@ -354,7 +354,8 @@ FrameStats Renderer::draw(const plan::RenderPlan& plan, const scale::ScaleParams
         }
 
         glBindFramebuffer(GL_FRAMEBUFFER, m.accum_fbo);
-        glEnable(GL_BLEND);
+        // Blending only where the layer is see-through (a fade, an end fade).
+        if (layer.opacity < 1.0f || layer.fade_ends > 0) glEnable(GL_BLEND);
         glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
         const GLuint cp = m.composite_prog;
         glUseProgram(cp);

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# plan / render / tour from the command line (label gl: needs EGL).
+set -u
+bin=${ST_BIN:?}
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+export XDG_CACHE_HOME=$tmp/cache
+pass=0; fail=0
+check() { local name=$1 want=$2; shift 2; "$@" >"$tmp/out" 2>"$tmp/err"; local got=$?
+  if [ "$got" = "$want" ]; then pass=$((pass+1)); else fail=$((fail+1)); echo "FAIL $name: status $got, expected $want"; cat "$tmp/err"; fi; }
+expect_eq() { if [ "$2" = "$3" ]; then pass=$((pass+1)); else fail=$((fail+1)); echo "FAIL $1: got '$2', expected '$3'"; fi; }
+
+check plan-json 0 "$bin" plan --preset mini --scale 2.5 --focus chr7 --json
+expect_eq plan-level "$(jq -r .level "$tmp/out")" chromosome-detail
+expect_eq plan-layers "$(jq '.layers | length' "$tmp/out")" 2
+expect_eq plan-mask "$(jq '.layers[1].mask_layer' "$tmp/out")" 0
+check plan-by-name 0 "$bin" plan --preset mini --scale fibers --json
+expect_eq plan-name-scale "$(jq .scale "$tmp/out")" 3
+check bad-scale 2 "$bin" plan --preset mini --scale 9
+check bad-level 2 "$bin" plan --preset mini --scale cells
+check bad-param 2 "$bin" plan --preset mini --fade-in-begin 0.9
+check bad-focus 1 "$bin" plan --preset mini --focus chrZ
+check bad-size 2 "$bin" render --preset mini --size 10x10 -o "$tmp/x.png"
+check render 0 "$bin" render --preset mini --scale chromosome --size 320x180 -o "$tmp/still.png"
+expect_eq png-magic "$(head -c 4 "$tmp/still.png" | tail -c 3)" PNG
+check tour-png 0 "$bin" tour --preset mini --seconds 0.3 --fps 10 --size 160x90 -o "$tmp/frames"
+expect_eq frames "$(ls "$tmp/frames" | wc -l)" 3
+if command -v ffmpeg >/dev/null; then
+  check tour-mp4 0 "$bin" tour --preset mini --seconds 0.5 --fps 10 --size 160x90 -o "$tmp/t.mp4"
+  expect_eq mp4-frames "$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$tmp/t.mp4")" 5
+  check odd-size 2 "$bin" tour --preset mini --size 161x90 -o "$tmp/t2.mp4"
+fi
+echo "cli render: $pass passed, $fail failed"
+[ "$fail" = 0 ]
