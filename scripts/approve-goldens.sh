@@ -3,6 +3,8 @@
 # renders of failing or missing goldens) into tests/golden/. Look at each one
 # first; say in the commit message why the picture changed.
 #   scripts/approve-goldens.sh [OUTPUT_FOLDER]   (default build/ci/golden-out)
+# To renew every golden after an intended change of the pictures:
+#   ST_GOLDEN_KEEP=1 ctest --preset ci -L gl; scripts/approve-goldens.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 src=${1:-build/ci/golden-out}

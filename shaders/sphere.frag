@@ -30,8 +30,9 @@ void main() {
         p = rd * (u_near * 1.0001 / -rd.z);
         n = vec3(0.0, 0.0, 1.0);
     }
-    vec4 clip = u_proj * vec4(p, 1.0);
-    gl_FragDepth = clamp(clip.z / clip.w * 0.5 + 0.5, 0.0, 1.0);
+    // Window depth of p: only the projection's z row matters (w = -p.z).
+    float ndc = (u_proj[2][2] * p.z + u_proj[3][2]) / -p.z;
+    gl_FragDepth = clamp(ndc * 0.5 + 0.5, 0.0, 1.0);
     o_albedo = v_colour;
     o_normal = vec4(n * 0.5 + 0.5, 1.0);
     o_ids = v_ids;

@@ -41,8 +41,8 @@ void main() {
         vec3 dir = vec3(cos(phi) * s, sin(phi) * s, z);
         float scale = mix(0.1, 1.0, (fi / float(u_samples)) * (fi / float(u_samples)));
         vec3 q = p + (t * dir.x + bt * dir.y + n * dir.z) * u_radius * scale;
-        vec4 c = u_proj * vec4(q, 1.0);
-        vec2 uv = c.xy / c.w * 0.5 + 0.5;
+        // Projection of q without the matrix (cheaper per sample on a CPU rasteriser).
+        vec2 uv = q.xy / (-q.z * u_tan_half) * 0.5 + 0.5;
         if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) continue;
         float d = linear_depth(uv);
         if (d <= 0.0) continue;

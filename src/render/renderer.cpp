@@ -82,7 +82,10 @@ struct Renderer::Impl {
     const Genome* genome = nullptr;
     std::map<std::tuple<int, uint32_t, uint32_t>, ScopeBuffer> buffers;
     GBuffer gbuf[2];
-    GLuint ao_fbo = 0, ao_tex = 0, accum_fbo = 0, accum_tex = 0;
+    // SSAO targets at 1/2 and 1/4 resolution: large elements on screen have
+    // smooth occlusion, which the coarser target resolves at a quarter of the cost.
+    GLuint ao_fbo[2] = {}, ao_tex[2] = {};
+    GLuint accum_fbo = 0, accum_tex = 0;
     GLuint vao = 0, screen_vao = 0;
     GLuint sphere_prog = 0, ssao_prog = 0, composite_prog = 0;
     int last_gbuf = -1;
@@ -99,8 +102,8 @@ struct Renderer::Impl {
         t0 = t;
     }
 
-    int ao_w() const { return std::max(1, w / 2); }
-    int ao_h() const { return std::max(1, h / 2); }
+    int ao_w(int i) const { return std::max(1, w / (2 << i)); }
+    int ao_h(int i) const { return std::max(1, h / (2 << i)); }
 
     Impl(int width, int height, bool headless) : w(width), h(height) {
         if (w < 1 || h < 1 || w > 16384 || h > 16384) throw std::invalid_argument("render size out of range");
@@ -129,12 +132,13 @@ struct Renderer::Impl {
             glDrawBuffers(3, bufs);
             check_fbo("layer G-buffer");
         }
-        glGenFramebuffers(1, &ao_fbo);
-        glBindFramebuffer(GL_FRAMEBUFFER, ao_fbo);
-        // SSAO at half resolution, smoothed when the composite samples it.
-        ao_tex = make_texture(GL_R8, GL_RED, GL_UNSIGNED_BYTE, ao_w(), ao_h(), GL_LINEAR);
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, ao_tex, 0);
-        check_fbo("SSAO target");
+        for (int i = 0; i < 2; ++i) {
+            glGenFramebuffers(1, &ao_fbo[i]);
+            glBindFramebuffer(GL_FRAMEBUFFER, ao_fbo[i]);
+            ao_tex[i] = make_texture(GL_R8, GL_RED, GL_UNSIGNED_BYTE, ao_w(i), ao_h(i), GL_LINEAR);
+            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, ao_tex[i], 0);
+            check_fbo("SSAO target");
+        }
         glGenFramebuffers(1, &accum_fbo);
         glBindFramebuffer(GL_FRAMEBUFFER, accum_fbo);
         accum_tex = make_texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, w, h, GL_NEAREST);
@@ -151,9 +155,9 @@ struct Renderer::Impl {
             glDeleteTextures(4, t);
             glDeleteFramebuffers(1, &g.fbo);
         }
-        glDeleteTextures(1, &ao_tex);
+        glDeleteTextures(2, ao_tex);
         glDeleteTextures(1, &accum_tex);
-        glDeleteFramebuffers(1, &ao_fbo);
+        glDeleteFramebuffers(2, ao_fbo);
         glDeleteFramebuffers(1, &accum_fbo);
         glDeleteVertexArrays(1, &vao);
         glDeleteVertexArrays(1, &screen_vao);
@@ -331,10 +335,13 @@ FrameStats Renderer::draw(const plan::RenderPlan& plan, const scale::ScaleParams
         glDisable(GL_DEPTH_TEST);
 
         const bool use_ao = layer.flatten < 1.0f && params.ssao_strength > 0;
+        // The elements' radius on screen picks the target: 1/4 resolution from 16 px on.
+        const double elem_px = layer.ssao_radius_nm / std::max(params.ssao_radius, 1e-3) / (2 * cam.distance_nm * tan_y) * m.h;
+        const int ao = elem_px >= 16 ? 1 : 0;
         glBindVertexArray(m.screen_vao);
         if (use_ao) {
-            glBindFramebuffer(GL_FRAMEBUFFER, m.ao_fbo);
-            glViewport(0, 0, m.ao_w(), m.ao_h());
+            glBindFramebuffer(GL_FRAMEBUFFER, m.ao_fbo[ao]);
+            glViewport(0, 0, m.ao_w(ao), m.ao_h(ao));
             glUseProgram(m.ssao_prog);
             glActiveTexture(GL_TEXTURE0);
             glBindTexture(GL_TEXTURE_2D, G.normal);
@@ -360,7 +367,7 @@ FrameStats Renderer::draw(const plan::RenderPlan& plan, const scale::ScaleParams
         const GLuint cp = m.composite_prog;
         glUseProgram(cp);
         const bool masked = layer.mask_layer >= 0 && m.last_gbuf >= 0;
-        const GLuint textures[5] = {G.albedo, G.normal, m.ao_tex, G.ids, masked ? m.gbuf[m.last_gbuf].ids : G.ids};
+        const GLuint textures[5] = {G.albedo, G.normal, m.ao_tex[ao], G.ids, masked ? m.gbuf[m.last_gbuf].ids : G.ids};
         const char* names[5] = {"u_albedo", "u_normal", "u_ao", "u_ids", "u_mask_ids"};
         for (int t = 0; t < 5; ++t) {
             glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + t));

@@ -107,8 +107,8 @@ TEST_P(GlGolden, MatchesWithinThresholds) {
         io::write_png(out_dir() + "/" + gd.name + ".diff.png", w, h, diff);
         ADD_FAILURE() << gd.name << ": max " << worst << " (allowed " << gd.max_diff << "), mean " << mean << " (allowed "
                       << gd.mean_diff << ") - " << gd.reason << ". Actual: " << actual;
-    } else {
-        std::filesystem::remove(actual);  // keep the output folder for failures
+    } else if (!std::getenv("ST_GOLDEN_KEEP")) {
+        std::filesystem::remove(actual);  // keep the output folder for failures (ST_GOLDEN_KEEP=1: keep all)
     }
 }
 
