@@ -8,6 +8,7 @@ add_custom_command(
   DEPENDS ${PROJECT_SOURCE_DIR}/cmake/embed_data.cmake
           ${PROJECT_SOURCE_DIR}/data/genome/hg38.chrom.sizes
           ${PROJECT_SOURCE_DIR}/data/genome/gene_counts.tsv
+          ${PROJECT_SOURCE_DIR}/data/pdb/1AOI.pdb
   COMMENT "Embedding data/genome")
 
 add_library(st_core STATIC
@@ -30,6 +31,7 @@ add_library(st_core STATIC
   scale/semantic.cpp
   plan/build_plan.cpp
   plan/plan_json.cpp
+  molecule/template.cpp
   ${ST_EMBED_CPP})
 target_include_directories(st_core PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${FAST_FLOAT_INCLUDE})
 target_link_libraries(st_core PUBLIC fmt::fmt Threads::Threads PRIVATE st_warnings nlohmann_json::nlohmann_json PkgConfig::XXHASH PkgConfig::STB)

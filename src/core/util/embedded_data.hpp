@@ -6,4 +6,5 @@
 namespace st::embedded {
 std::string_view hg38_chrom_sizes();  // data/genome/hg38.chrom.sizes
 std::string_view gene_counts_tsv();   // data/genome/gene_counts.tsv
+std::string_view pdb_1aoi();          // data/pdb/1AOI.pdb
 }  // namespace st::embedded

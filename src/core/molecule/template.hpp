@@ -1,0 +1,71 @@
+// The nucleosome template: one nucleosome core particle (PDB 1AOI by
+// default, any PDB or mmCIF one on request) as nucleotides and atoms in a
+// local frame, placed at every nucleosome of the genome. Data, not code.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/model/genome.hpp"
+
+namespace st::molecule {
+
+struct TemplateAtom {
+    Vec3 pos;             // nm, template frame
+    float radius;         // van der Waals radius, nm
+    uint8_t element;      // atomic number
+    uint32_t nucleotide;  // index into nucleotides; kNoParent for protein atoms
+};
+
+struct TemplateNucleotide {
+    Vec3 pos;        // centroid of its atoms, nm, template frame
+    float radius;    // enclosing radius of its atoms' centres
+    char base;       // A, C, G, T (U, or N when unknown)
+    uint8_t strand;  // 0 or 1: which DNA chain
+    uint32_t atom_begin, atom_end;  // its atoms in dna_atoms
+};
+
+// Frame: origin at the DNA centroid; y along the superhelix axis, pointing
+// from the DNA's entry to its exit; x toward the entry/exit side.
+struct NucleosomeTemplate {
+    std::string source;   // file name, or "built-in 1AOI"
+    std::vector<TemplateNucleotide> nucleotides;
+    std::vector<TemplateAtom> dna_atoms;
+    std::vector<TemplateAtom> protein_atoms;  // the histone octamer
+    Vec3 entry, exit;     // where the DNA enters and leaves (nm, template frame)
+    Vec3 entry_dir, exit_dir;  // direction of the DNA there, pointing along the chain
+    std::string sequence;      // bases of the first DNA chain
+    float radius = 0;          // of the sphere enclosing every atom
+};
+
+// Reads a PDB or mmCIF file (gemmi); throws io::InputError when the file has
+// no two DNA chains.
+NucleosomeTemplate load_template(const std::string& path);
+// PDB 1AOI, built into the binary.
+const NucleosomeTemplate& builtin_template();
+NucleosomeTemplate template_from_pdb_text(const std::string& text, const std::string& name);
+
+// Orientations of consecutive nucleosomes from their neighbours along the
+// fiber: y along the chain tangent, x carried along without twisting
+// (a rotation-minimising frame), so no sudden flips. Row-major 3x3, local to world.
+struct Frame {
+    float m[9];
+    Vec3 apply(Vec3 v) const {
+        return {m[0] * v.x + m[1] * v.y + m[2] * v.z, m[3] * v.x + m[4] * v.y + m[5] * v.z,
+                m[6] * v.x + m[7] * v.y + m[8] * v.z};
+    }
+};
+std::vector<Frame> nucleosome_frames(const Genome& g, Range nucleosomes);
+
+// Linker DNA from each nucleosome's exit to the next one's entry, as two
+// helical strands of nucleotide spheres on a smooth (Hermite) path.
+struct LinkerSphere {
+    Vec3 pos;
+    float radius;
+    uint32_t nucleosome;  // the nucleosome it leaves
+};
+std::vector<LinkerSphere> linker_dna(const Genome& g, Range nucleosomes, const std::vector<Frame>& frames,
+                                     const NucleosomeTemplate& t);
+
+}  // namespace st::molecule

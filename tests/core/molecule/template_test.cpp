@@ -1,0 +1,87 @@
+// The nucleosome template from PDB 1AOI (and any other structure file),
+// nucleosome orientations along a fiber, and linker DNA.
+#include "core/molecule/template.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <map>
+
+#include "core/io/error.hpp"
+#include "core/synth/generator.hpp"
+
+using namespace st;
+using namespace st::molecule;
+
+TEST(Template, BuiltIn1AOIHas292NucleotidesAndItsAtoms) {
+    const NucleosomeTemplate& t = builtin_template();
+    ASSERT_EQ(t.nucleotides.size(), 292u);  // chains I and J, 146 each
+    EXPECT_EQ(t.sequence.size(), 146u);
+    EXPECT_EQ(t.sequence.substr(0, 5), "ATCAA");  // SEQRES of chain I: DA DT DC DA DA
+    // Heavy atoms of the DNA (5980 ATOM records of chains I and J) and of the histones.
+    EXPECT_EQ(t.dna_atoms.size(), 5980u);
+    // Histones: the 6386 ATOM records of chains A-H plus the few non-water hetero atoms.
+    EXPECT_GE(t.protein_atoms.size(), 6386u);
+    EXPECT_LE(t.protein_atoms.size(), 6386u + 19u);
+    size_t sulfur = 0;
+    for (const auto& a : t.protein_atoms) sulfur += a.element == 16;
+    EXPECT_EQ(sulfur, 12u);
+    std::map<int, size_t> el;
+    for (const auto& a : t.dna_atoms) el[a.element]++;
+    EXPECT_EQ(el.size(), 4u);  // C, N, O, P
+    EXPECT_EQ(el[15], 290u);   // one phosphate per nucleotide, less the two 5' ends
+    EXPECT_GT(el[6], el[8]);
+    size_t strand1 = 0;
+    for (const auto& n : t.nucleotides) {
+        strand1 += n.strand == 1;
+        EXPECT_TRUE(n.base == 'A' || n.base == 'C' || n.base == 'G' || n.base == 'T');
+        EXPECT_GT(n.atom_end, n.atom_begin);
+    }
+    EXPECT_EQ(strand1, 146u);
+    // A core particle is about 11 nm across and 6 nm high (histone tails reach farther).
+    EXPECT_GT(t.radius, 4.5f);
+    EXPECT_LT(t.radius, 10.0f);
+    float ymin = 1e9f, ymax = -1e9f;
+    for (const auto& n : t.nucleotides) {
+        ymin = std::min(ymin, n.pos.y);
+        ymax = std::max(ymax, n.pos.y);
+    }
+    EXPECT_LT(ymax - ymin, 8.0f);  // the superhelix axis is the short one
+    EXPECT_GT(t.exit.y, t.entry.y);  // y points from entry to exit
+}
+
+TEST(Template, AnyStructureFileIsReadTheSameWay) {
+    // The same entry as a file on disk (the PDB reader and mmCIF-capable path).
+    const NucleosomeTemplate t = load_template(ST_SHARED_DATA "/pdb/1AOI.pdb");
+    EXPECT_EQ(t.nucleotides.size(), 292u);
+    EXPECT_EQ(t.dna_atoms.size(), builtin_template().dna_atoms.size());
+    // A structure with one DNA chain is no nucleosome template.
+    const std::string one_chain =
+        "ATOM      1  P    DA I   1      10.000  10.000  10.000  1.00 20.00           P\n"
+        "ATOM      2  C1'  DA I   1      11.000  10.000  10.000  1.00 20.00           C\n"
+        "END\n";
+    EXPECT_THROW(template_from_pdb_text(one_chain, "one.pdb"), io::InputError);
+    EXPECT_THROW(load_template("/nonexistent/x.cif"), io::InputError);
+}
+
+TEST(Template, FramesAreContinuousAlongTheFiber) {
+    synth::GeneratorOptions o;
+    synth::apply_preset("mini", o);
+    o.only = {"chr21"};
+    const Genome g = synth::generate(o);
+    const Range r{0, 500};
+    const auto frames = nucleosome_frames(g, r);
+    ASSERT_EQ(frames.size(), 500u);
+    double worst = 1;
+    for (size_t i = 1; i < frames.size(); ++i) {
+        // Orthonormal, and x turns little from one nucleosome to the next.
+        const Vec3 x0 = frames[i - 1].apply({1, 0, 0}), x1 = frames[i].apply({1, 0, 0});
+        const Vec3 y1 = frames[i].apply({0, 1, 0});
+        EXPECT_NEAR(x1.x * y1.x + x1.y * y1.y + x1.z * y1.z, 0.0, 1e-4);
+        worst = std::min<double>(worst, x0.x * x1.x + x0.y * x1.y + x0.z * x1.z);
+    }
+    EXPECT_GT(worst, -0.2);  // no flips
+    const auto links = linker_dna(g, r, frames, builtin_template());
+    EXPECT_GT(links.size(), 499u * 10);  // tens of base pairs each, two strands
+    for (const auto& s : links) EXPECT_LT(s.nucleosome, 500u);
+}
