@@ -12,7 +12,7 @@ uniform vec3 u_origin;      // camera position, nm
 uniform float u_near, u_far;
 uniform uint u_base;        // global index of instance 0 of this draw
 uniform bool u_mask_parent; // mask id: the parent (else the element itself)
-uniform int u_colouring;    // 0 single, 1 chromosome
+uniform int u_colouring;    // 0 single, 1 chromosome (2, 3: template layers only)
 uniform int u_colouring_to;
 uniform float u_colour_mix;
 uniform vec3 u_single;

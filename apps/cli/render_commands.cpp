@@ -12,6 +12,7 @@
 #include "core/io/cache.hpp"
 #include "core/io/formats.hpp"
 #include "core/io/png.hpp"
+#include "core/molecule/template.hpp"
 #include "core/plan/plan.hpp"
 #include "core/plan/plan_json.hpp"
 #include "core/synth/generator.hpp"
@@ -48,6 +49,7 @@ Genome load_source(const Source& s) {
 
 struct ViewOpts {
     Source source;
+    std::string template_file;
     std::string focus;
     double offset = 0;
     scale::ScaleParams params;
@@ -57,6 +59,7 @@ void add_view_options(CLI::App* c, ViewOpts& v) {
     c->add_option("GENOME", v.source.file, "genome file (.stg, .gss, .3dg); none: the built-in genome");
     c->add_option("--preset", v.source.preset, "built-in genome preset when no GENOME is given")->capture_default_str();
     c->add_option("--seed", v.source.seed, "built-in genome seed")->capture_default_str();
+    c->add_option("--template", v.template_file, "nucleosome structure (PDB or mmCIF) placed at every nucleosome; default: PDB 1AOI");
     c->add_option("--focus", v.focus, "focus chromosome or position: chr7, chr7:55000000, chr7#1 (second copy)");
     c->add_option("--offset", v.offset, "scale offset: changes the representation, not the size on screen")
         ->capture_default_str();
@@ -91,6 +94,15 @@ plan::Focus focus_for(const Genome& g, const ViewOpts& v) {
     } catch (const std::invalid_argument& e) {
         throw std::runtime_error(std::string("--focus: ") + e.what());
     }
+}
+
+// The template the renderer places at nucleosomes: the user's file or 1AOI.
+const molecule::NucleosomeTemplate& template_for(const ViewOpts& v, molecule::NucleosomeTemplate& storage) {
+    if (v.template_file.empty()) return molecule::builtin_template();
+    storage = molecule::load_template(v.template_file);
+    spdlog::info("template {}: {} nucleotides, {} DNA atoms, {} protein atoms", v.template_file, storage.nucleotides.size(),
+                 storage.dna_atoms.size(), storage.protein_atoms.size());
+    return storage;
 }
 
 void check_params(const scale::ScaleParams& p) {
@@ -153,6 +165,8 @@ void add_render(CLI::App& app, Action& action) {
             const auto p = plan::build_plan(g, s, v->offset, focus_for(g, *v), v->params);
             render::Renderer r(w, h);
             r.set_genome(&g);
+            molecule::NucleosomeTemplate own;
+            r.set_template(&template_for(*v, own));
             const auto stats = r.draw(p, v->params);
             for (const auto& sk : stats.skipped) spdlog::warn("not drawn: {}", sk);
             const auto img = r.read_image();
@@ -192,6 +206,8 @@ void add_tour(CLI::App& app, Action& action) {
             const plan::Focus focus = focus_for(g, *v);
             render::Renderer r(w, h);
             r.set_genome(&g);
+            molecule::NucleosomeTemplate own;
+            r.set_template(&template_for(*v, own));
             const int frames = std::max(1, static_cast<int>(std::lround(*seconds * *fps)));
             FILE* pipe = nullptr;
             std::string tmp;

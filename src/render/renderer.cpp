@@ -16,6 +16,7 @@
 #include <optional>
 
 #include "render/context.hpp"
+#include "core/molecule/template.hpp"
 #include "render/gl_util.hpp"
 
 namespace st::render {
@@ -115,6 +116,7 @@ struct Renderer::Impl {
         sphere_prog = make_program("sphere.vert", "sphere.frag");
         ssao_prog = make_program("screen.vert", "ssao.frag");
         composite_prog = make_program("screen.vert", "composite.frag");
+        template_prog = make_program("template.vert", "sphere.frag");
         glGenVertexArrays(1, &vao);
         glGenVertexArrays(1, &screen_vao);
         for (auto& g : gbuf) {
@@ -164,6 +166,11 @@ struct Renderer::Impl {
         glDeleteProgram(sphere_prog);
         glDeleteProgram(ssao_prog);
         glDeleteProgram(composite_prog);
+        glDeleteProgram(template_prog);
+        const GLuint tt[2] = {tex_nucleotides, tex_atoms};
+        glDeleteTextures(2, tt);
+        const GLuint bb[2] = {nuc_vbo, link_vbo};
+        glDeleteBuffers(2, bb);
     }
 
     const ScopeBuffer& scope_buffer(LevelId l, Range r) {
@@ -184,6 +191,158 @@ struct Renderer::Impl {
         glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(Instance)), data.data(), GL_STATIC_DRAW);
         check_gl("instance upload");
         return buffers.emplace(key, b).first->second;
+    }
+
+    // Attribute layout of the sphere program's instances (Instance) at a byte offset.
+    void bind_instances(uintptr_t offset) {
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, sizeof(Instance), reinterpret_cast<const void*>(offset));
+        glVertexAttribDivisor(0, 1);
+        glEnableVertexAttribArray(1);
+        glVertexAttribIPointer(1, 2, GL_UNSIGNED_INT, sizeof(Instance), reinterpret_cast<const void*>(offset + 16));
+        glVertexAttribDivisor(1, 1);
+        for (GLuint a = 2; a < 5; ++a) glDisableVertexAttribArray(a);
+    }
+
+    // --- the nucleosome template (two-level instancing) ---------------------
+    const molecule::NucleosomeTemplate* tmpl = nullptr;
+    GLuint template_prog = 0;
+    GLuint tex_nucleotides = 0, tex_atoms = 0, tex_dna_atoms = 0;
+    uint32_t n_nucleotides = 0, n_atoms = 0, n_dna_atoms = 0;
+    GLuint nuc_vbo = 0, link_vbo = 0;
+    struct StrandCache {
+        Range range;
+        std::vector<molecule::Frame> frames;
+        std::vector<Instance> links;
+    } strand;
+
+    static GLuint template_texture(const std::vector<std::array<float, 8>>& items) {
+        // Row 0: xyz, radius; row 1: element, nucleotide (-1: none), base code, 0.
+        const int w = static_cast<int>(items.size());
+        std::vector<float> data(static_cast<size_t>(w) * 8);
+        for (int i = 0; i < w; ++i)
+            for (int k = 0; k < 4; ++k) {
+                data[static_cast<size_t>(i) * 4 + k] = items[i][k];
+                data[static_cast<size_t>(w) * 4 + static_cast<size_t>(i) * 4 + k] = items[i][4 + k];
+            }
+        GLuint t = make_texture(GL_RGBA32F, GL_RGBA, GL_FLOAT, w, 2, GL_NEAREST);
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, 2, GL_RGBA, GL_FLOAT, data.data());
+        return t;
+    }
+
+    void set_template(const molecule::NucleosomeTemplate* t) {
+        const GLuint old[3] = {tex_nucleotides, tex_atoms, tex_dna_atoms};
+        glDeleteTextures(3, old);
+        tex_nucleotides = tex_atoms = tex_dna_atoms = 0;
+        strand = {};
+        tmpl = t;
+        if (!t) return;
+        auto code = [](char b) { return b == 'A' ? 0.f : b == 'C' ? 1.f : b == 'G' ? 2.f : b == 'T' ? 3.f : 4.f; };
+        std::vector<std::array<float, 8>> nuc, atoms;
+        for (size_t i = 0; i < t->nucleotides.size(); ++i) {
+            const auto& n = t->nucleotides[i];
+            nuc.push_back({n.pos.x, n.pos.y, n.pos.z, n.radius, 0.f, static_cast<float>(i), code(n.base), 0.f});
+        }
+        for (const auto& a : t->dna_atoms)
+            atoms.push_back({a.pos.x, a.pos.y, a.pos.z, a.radius, static_cast<float>(a.element), static_cast<float>(a.nucleotide),
+                             code(t->nucleotides[a.nucleotide].base), 0.f});
+        const size_t dna = atoms.size();
+        for (const auto& a : t->protein_atoms)
+            atoms.push_back({a.pos.x, a.pos.y, a.pos.z, a.radius, static_cast<float>(a.element), -1.f, 5.f, 0.f});
+        GLint max_size = 0;
+        glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+        if (static_cast<GLint>(atoms.size()) > max_size)
+            throw GlError(fmt::format("template of {} atoms exceeds the texture size {}", atoms.size(), max_size));
+        tex_nucleotides = template_texture(nuc);
+        tex_atoms = template_texture(atoms);
+        n_nucleotides = static_cast<uint32_t>(nuc.size());
+        n_atoms = static_cast<uint32_t>(atoms.size());
+        n_dna_atoms = static_cast<uint32_t>(dna);
+        check_gl("template upload");
+    }
+
+    template <class Uniforms>
+    void draw_template_layer(const plan::Layer& layer, const scale::ScaleParams& params, const glm::dmat4& view, double tan_y,
+                             double tan_x, const plan::Camera& cam, const glm::dvec3& eye, Uniforms& common, FrameStats& stats) {
+        const Genome& g = *genome;
+        if (layer.ranges.empty() || layer.ranges[0].size() == 0) return;
+        const Range r = layer.ranges[0];
+        if (strand.range.begin != r.begin || strand.range.end != r.end || strand.frames.empty()) {
+            strand.range = r;
+            strand.frames = molecule::nucleosome_frames(g, r);
+            strand.links.clear();
+            for (const auto& s : molecule::linker_dna(g, r, strand.frames, *tmpl))
+                strand.links.push_back({s.pos.x, s.pos.y, s.pos.z, s.radius, s.nucleosome, chromosome_of(g, LevelId::Nucleosome, s.nucleosome)});
+        }
+        // Per-instance culling: only nucleosomes whose template sphere meets the view.
+        struct NucInstance {
+            float p[3], r0[3], r1[3], r2[3];
+            uint32_t nuc, chrom;
+        };
+        std::vector<NucInstance> visible;
+        const auto& pos = g.level(LevelId::Nucleosome).pos;
+        const double ky = std::sqrt(1 + tan_y * tan_y), kx = std::sqrt(1 + tan_x * tan_x);
+        for (uint32_t i = r.begin; i < r.end; ++i) {
+            const glm::dvec3 v = glm::dvec3(view * glm::dvec4(glm::dvec3(pos[i].x, pos[i].y, pos[i].z) - eye, 1.0));
+            const double z = -v.z, rad = tmpl->radius;
+            if (z + rad < cam.near_nm || z - rad > cam.far_nm) continue;
+            if (std::abs(v.y) - z * tan_y > rad * ky || std::abs(v.x) - z * tan_x > rad * kx) continue;
+            const molecule::Frame& f = strand.frames[i - r.begin];
+            visible.push_back({{pos[i].x, pos[i].y, pos[i].z}, {f.m[0], f.m[1], f.m[2]}, {f.m[3], f.m[4], f.m[5]},
+                               {f.m[6], f.m[7], f.m[8]}, i, chromosome_of(g, LevelId::Nucleosome, i)});
+        }
+        const bool atoms = layer.source == scale::DataSource::Atom;
+        const uint32_t items = atoms ? (params.histones > 0.5 ? n_atoms : n_dna_atoms) : n_nucleotides;
+        if (!visible.empty()) {
+            if (!nuc_vbo) glGenBuffers(1, &nuc_vbo);
+            glBindBuffer(GL_ARRAY_BUFFER, nuc_vbo);
+            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(visible.size() * sizeof(NucInstance)), visible.data(), GL_STREAM_DRAW);
+            const GLuint tp = template_prog;
+            common(tp);
+            glActiveTexture(GL_TEXTURE0);
+            glBindTexture(GL_TEXTURE_2D, atoms ? tex_atoms : tex_nucleotides);
+            glUniform1i(glGetUniformLocation(tp, "u_template"), 0);
+            glUniform1ui(glGetUniformLocation(tp, "u_items"), items);
+            glUniform1ui(glGetUniformLocation(tp, "u_parent_items"), n_nucleotides);
+            // Atoms over nucleotides are masked by their nucleotide; others by their nucleosome.
+            glUniform1i(glGetUniformLocation(tp, "u_mask_mode"), atoms && layer.mask_layer >= 0 ? 1 : 0);
+            glUniform2ui(glGetUniformLocation(tp, "u_scope"), r.begin, r.end);
+            glUniform1f(glGetUniformLocation(tp, "u_radius_scale"), 1.0f);
+            glBindVertexArray(vao);
+            for (GLuint a = 0; a < 5; ++a) glEnableVertexAttribArray(a);
+            const auto stride = static_cast<GLsizei>(sizeof(NucInstance));
+            for (GLuint a = 0; a < 4; ++a) {
+                glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(uintptr_t{a} * 12));
+                glVertexAttribDivisor(a, 1);
+            }
+            glVertexAttribIPointer(4, 2, GL_UNSIGNED_INT, stride, reinterpret_cast<const void*>(uintptr_t{48}));
+            glVertexAttribDivisor(4, 1);
+            glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * items), static_cast<GLsizei>(visible.size()));
+            for (GLuint a = 2; a < 5; ++a) glDisableVertexAttribArray(a);
+            stats.spheres += uint64_t{items} * visible.size();
+            ++stats.draws;
+            check_gl("template pass");
+        }
+        if (layer.links && !strand.links.empty()) {
+            // Linker DNA: plain spheres, masked by the nucleosome they leave.
+            if (!link_vbo) glGenBuffers(1, &link_vbo);
+            glBindBuffer(GL_ARRAY_BUFFER, link_vbo);
+            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(strand.links.size() * sizeof(Instance)), strand.links.data(),
+                         GL_STATIC_DRAW);
+            const GLuint sp = sphere_prog;
+            common(sp);
+            glUniform1f(glGetUniformLocation(sp, "u_fade"), 0.0f);
+            glUniform1i(glGetUniformLocation(sp, "u_mask_parent"), 1);
+            glUniform2ui(glGetUniformLocation(sp, "u_highlight"), 0, 0);
+            glUniform2ui(glGetUniformLocation(sp, "u_scope"), 0, static_cast<GLuint>(strand.links.size()));
+            glUniform1ui(glGetUniformLocation(sp, "u_base"), 0);
+            glBindVertexArray(vao);
+            bind_instances(0);
+            glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(strand.links.size()));
+            stats.spheres += strand.links.size();
+            ++stats.draws;
+            check_gl("linker DNA pass");
+        }
     }
 
     // Runs of elements whose parent's bounding sphere meets the view frustum.
@@ -234,9 +393,12 @@ std::string Renderer::gl_description() const {
     return impl_->ctx ? impl_->ctx->description() : std::string(reinterpret_cast<const char*>(glGetString(GL_VERSION)));
 }
 
+void Renderer::set_template(const molecule::NucleosomeTemplate* t) { impl_->set_template(t); }
+
 void Renderer::set_genome(const Genome* g) {
     for (auto& [k, b] : impl_->buffers) glDeleteBuffers(1, &b.vbo);
     impl_->buffers.clear();
+    impl_->strand = {};
     impl_->genome = g;
     impl_->palette.assign(48 * 3, 0.5f);
     if (!g) return;
@@ -272,7 +434,7 @@ FrameStats Renderer::draw(const plan::RenderPlan& plan, const scale::ScaleParams
     int drawn = 0;
     for (size_t li = 0; li < plan.layers.size(); ++li) {
         const plan::Layer& layer = plan.layers[li];
-        if (layer.needs_template) {
+        if (layer.needs_template && !m.tmpl) {
             stats.skipped.push_back(fmt::format("{}: needs the nucleosome template", scale::info(layer.semantic).name));
             continue;
         }
@@ -290,44 +452,47 @@ FrameStats Renderer::draw(const plan::RenderPlan& plan, const scale::ScaleParams
         glDepthFunc(GL_LESS);
         glDisable(GL_BLEND);
 
-        glUseProgram(m.sphere_prog);
-        const GLuint sp = m.sphere_prog;
-        glUniformMatrix4fv(glGetUniformLocation(sp, "u_view"), 1, GL_FALSE, glm::value_ptr(viewf));
-        glUniformMatrix4fv(glGetUniformLocation(sp, "u_proj"), 1, GL_FALSE, glm::value_ptr(proj));
-        // (u_near is shared by the vertex and fragment stages of the sphere program)
-        glUniform3f(glGetUniformLocation(sp, "u_origin"), static_cast<float>(eye.x), static_cast<float>(eye.y), static_cast<float>(eye.z));
-        glUniform1f(glGetUniformLocation(sp, "u_near"), static_cast<float>(cam.near_nm));
-        glUniform1f(glGetUniformLocation(sp, "u_far"), static_cast<float>(cam.far_nm));
-        glUniform1i(glGetUniformLocation(sp, "u_mask_parent"), layer.mask_by_parent ? 1 : 0);
-        auto mode = [](scale::Colouring c) { return c == scale::Colouring::Chromosome ? 1 : 0; };
-        glUniform1i(glGetUniformLocation(sp, "u_colouring"), mode(layer.colouring));
-        glUniform1i(glGetUniformLocation(sp, "u_colouring_to"), mode(layer.colouring_to));
-        glUniform1f(glGetUniformLocation(sp, "u_colour_mix"), layer.colour_mix);
-        const auto nc = nucleus_colour();
-        glUniform3f(glGetUniformLocation(sp, "u_single"), nc[0], nc[1], nc[2]);
-        glUniform3fv(glGetUniformLocation(sp, "u_palette"), 48, m.palette.data());
-        const Range hl = layer.highlight.empty() ? Range{0, 0} : layer.highlight.front();
-        glUniform2ui(glGetUniformLocation(sp, "u_highlight"), hl.begin, hl.end);
-        glUniform1f(glGetUniformLocation(sp, "u_highlight_amount"), layer.highlight_amount);
-        glUniform1f(glGetUniformLocation(sp, "u_fade"), static_cast<float>(layer.fade_ends));
-        glBindVertexArray(m.vao);
-        for (const Range& scope : layer.ranges) {
-            if (scope.size() == 0) continue;
-            glUniform2ui(glGetUniformLocation(sp, "u_scope"), scope.begin, scope.end);
-            const ScopeBuffer& buf = m.scope_buffer(layer.instances, scope);
-            glBindBuffer(GL_ARRAY_BUFFER, buf.vbo);
-            for (const Range& run : m.visible_runs(layer.instances, scope, view, tan_y, tan_x, cam.near_nm, cam.far_nm, eye)) {
-                const auto offset = static_cast<uintptr_t>(run.begin - buf.begin) * sizeof(Instance);
-                glEnableVertexAttribArray(0);
-                glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, sizeof(Instance), reinterpret_cast<const void*>(offset));
-                glVertexAttribDivisor(0, 1);
-                glEnableVertexAttribArray(1);
-                glVertexAttribIPointer(1, 2, GL_UNSIGNED_INT, sizeof(Instance), reinterpret_cast<const void*>(offset + 16));
-                glVertexAttribDivisor(1, 1);
-                glUniform1ui(glGetUniformLocation(sp, "u_base"), run.begin);
-                glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(run.size()));
-                stats.spheres += run.size();
-                ++stats.draws;
+        // Uniforms that the sphere and the template programs share.
+        auto common_uniforms = [&](GLuint sp) {
+            glUseProgram(sp);
+            glUniformMatrix4fv(glGetUniformLocation(sp, "u_view"), 1, GL_FALSE, glm::value_ptr(viewf));
+            glUniformMatrix4fv(glGetUniformLocation(sp, "u_proj"), 1, GL_FALSE, glm::value_ptr(proj));
+            glUniform3f(glGetUniformLocation(sp, "u_origin"), static_cast<float>(eye.x), static_cast<float>(eye.y),
+                        static_cast<float>(eye.z));
+            // (u_near is shared by the vertex and fragment stages)
+            glUniform1f(glGetUniformLocation(sp, "u_near"), static_cast<float>(cam.near_nm));
+            glUniform1f(glGetUniformLocation(sp, "u_far"), static_cast<float>(cam.far_nm));
+            auto mode = [](scale::Colouring c) { return static_cast<int>(c); };  // single, chromosome, nucleotide, element
+            glUniform1i(glGetUniformLocation(sp, "u_colouring"), mode(layer.colouring));
+            glUniform1i(glGetUniformLocation(sp, "u_colouring_to"), mode(layer.colouring_to));
+            glUniform1f(glGetUniformLocation(sp, "u_colour_mix"), layer.colour_mix);
+            const auto nc = nucleus_colour();
+            glUniform3f(glGetUniformLocation(sp, "u_single"), nc[0], nc[1], nc[2]);
+            glUniform3fv(glGetUniformLocation(sp, "u_palette"), 48, m.palette.data());
+            glUniform1f(glGetUniformLocation(sp, "u_fade"), static_cast<float>(layer.fade_ends));
+        };
+        if (layer.needs_template) {
+            m.draw_template_layer(layer, params, view, tan_y, tan_x, cam, eye, common_uniforms, stats);
+        } else {
+            const GLuint sp = m.sphere_prog;
+            common_uniforms(sp);
+            glUniform1i(glGetUniformLocation(sp, "u_mask_parent"), layer.mask_by_parent ? 1 : 0);
+            const Range hl = layer.highlight.empty() ? Range{0, 0} : layer.highlight.front();
+            glUniform2ui(glGetUniformLocation(sp, "u_highlight"), hl.begin, hl.end);
+            glUniform1f(glGetUniformLocation(sp, "u_highlight_amount"), layer.highlight_amount);
+            glBindVertexArray(m.vao);
+            for (const Range& scope : layer.ranges) {
+                if (scope.size() == 0) continue;
+                glUniform2ui(glGetUniformLocation(sp, "u_scope"), scope.begin, scope.end);
+                const ScopeBuffer& buf = m.scope_buffer(layer.instances, scope);
+                glBindBuffer(GL_ARRAY_BUFFER, buf.vbo);
+                for (const Range& run : m.visible_runs(layer.instances, scope, view, tan_y, tan_x, cam.near_nm, cam.far_nm, eye)) {
+                    m.bind_instances(static_cast<uintptr_t>(run.begin - buf.begin) * sizeof(Instance));
+                    glUniform1ui(glGetUniformLocation(sp, "u_base"), run.begin);
+                    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(run.size()));
+                    stats.spheres += run.size();
+                    ++stats.draws;
+                }
             }
         }
         check_gl("sphere pass");

@@ -14,6 +14,10 @@
 #include "core/plan/plan.hpp"
 #include "core/scale/params.hpp"
 
+namespace st::molecule {
+struct NucleosomeTemplate;
+}
+
 namespace st::render {
 
 struct Image {
@@ -38,6 +42,9 @@ public:
     Renderer& operator=(const Renderer&) = delete;
 
     void set_genome(const Genome* g);  // the genome stays owned by the caller
+    // The nucleosome template drawn at the nucleotide and atom levels (caller-owned;
+    // null: those layers are skipped and reported in FrameStats::skipped).
+    void set_template(const molecule::NucleosomeTemplate* t);
     // Draws one frame into the renderer's framebuffer; throws GlError on any GL error.
     FrameStats draw(const plan::RenderPlan& plan, const scale::ScaleParams& params);
     Image read_image();

@@ -199,8 +199,6 @@ RenderPlan build_plan(const Genome& g, double s, double offset, const Focus& foc
         if (l.source == DataSource::Nucleotide) r = 0.5;
         if (l.source == DataSource::Atom) r = 0.15;
         l.ssao_radius_nm = static_cast<float>(p.ssao_radius * r);
-        if (l.needs_template)
-            plan.notes.push_back(fmt::format("{}: drawn from the nucleosome template (PDB 1AOI), which this build does not have yet", row.name));
         return l;
     };
 

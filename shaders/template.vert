@@ -1,0 +1,94 @@
+#version 330 core
+// Two-level instancing: one instance per nucleosome (its position and
+// orientation), and per instance every sphere of the nucleosome template
+// (nucleotides or atoms), fetched from a texture by gl_VertexID; six
+// vertices (two triangles) per sphere. The fragment stage is sphere.frag.
+layout(location = 0) in vec3 a_pos;      // nucleosome centre, nm
+layout(location = 1) in vec3 a_rot0;     // rows of the template-to-world rotation
+layout(location = 2) in vec3 a_rot1;
+layout(location = 3) in vec3 a_rot2;
+layout(location = 4) in uvec2 a_ids;     // nucleosome index, chromosome index
+
+uniform sampler2D u_template;  // row 0: xyz (nm, template frame), radius; row 1: element, nucleotide, base
+uniform mat4 u_view;
+uniform mat4 u_proj;
+uniform vec3 u_origin;
+uniform float u_near, u_far;
+uniform int u_mask_mode;      // 0: the nucleosome, 1: the sphere's nucleotide
+uniform uint u_items;         // spheres per nucleosome in this template
+uniform uint u_parent_items;  // nucleotides per nucleosome (for mask mode 1)
+uniform int u_colouring;      // 0 single, 1 chromosome, 2 nucleotide, 3 element
+uniform int u_colouring_to;
+uniform float u_colour_mix;
+uniform vec3 u_single;
+uniform vec3 u_palette[48];
+uniform uvec2 u_scope;        // nucleosome range of the layer (end fade, local ids)
+uniform float u_fade;         // nucleosomes over which each end fades
+uniform float u_radius_scale;
+
+out vec3 v_centre;
+out vec3 v_ray;
+out float v_radius;
+flat out vec4 v_colour;
+flat out uvec2 v_ids;
+
+vec3 base_colour(int b) {
+    if (b == 0) return vec3(0.36, 0.72, 0.36);  // A
+    if (b == 1) return vec3(0.33, 0.52, 0.85);  // C
+    if (b == 2) return vec3(0.95, 0.70, 0.25);  // G
+    if (b == 3) return vec3(0.86, 0.33, 0.30);  // T
+    return vec3(0.72, 0.68, 0.80);              // histone protein
+}
+vec3 element_colour(int z) {
+    if (z == 6) return vec3(0.56, 0.56, 0.56);   // C
+    if (z == 7) return vec3(0.19, 0.31, 0.97);   // N
+    if (z == 8) return vec3(1.00, 0.05, 0.05);   // O
+    if (z == 15) return vec3(1.00, 0.50, 0.00);  // P
+    if (z == 16) return vec3(1.00, 0.78, 0.19);  // S
+    return vec3(0.9, 0.4, 0.7);
+}
+vec3 colour_for(int mode, uint chrom, int element, int base) {
+    if (mode == 1) return u_palette[chrom % 48u];
+    if (mode == 2) return base_colour(base);
+    if (mode == 3) return element_colour(element);
+    return u_single;
+}
+
+void main() {
+    int item = gl_VertexID / 6;
+    int corner_index = gl_VertexID % 6;
+    vec4 t0 = texelFetch(u_template, ivec2(item, 0), 0);
+    vec4 t1 = texelFetch(u_template, ivec2(item, 1), 0);
+    mat3 rot = transpose(mat3(a_rot0, a_rot1, a_rot2));
+    vec3 world = a_pos + rot * t0.xyz;
+    vec3 c = (u_view * vec4(world - u_origin, 1.0)).xyz;
+    float r = t0.w * u_radius_scale;
+    v_centre = c;
+    v_radius = r;
+    int element = int(t1.x + 0.5), base = int(t1.z + 0.5);
+    vec3 col = mix(colour_for(u_colouring, a_ids.y, element, base), colour_for(u_colouring_to, a_ids.y, element, base), u_colour_mix);
+    float alpha = 1.0;
+    if (u_fade > 0.0) {
+        float from_start = float(a_ids.x - u_scope.x), to_end = float(u_scope.y - 1u - a_ids.x);
+        alpha = smoothstep(0.0, u_fade, from_start) * smoothstep(0.0, u_fade, to_end);
+    }
+    v_colour = vec4(col, alpha);
+    uint local_nuc = a_ids.x - u_scope.x;
+    uint own = local_nuc * u_items + uint(item);
+    uint nucleotide = t1.y < 0.0 ? 0xFFFFFFFFu : local_nuc * u_parent_items + uint(t1.y + 0.5);
+    v_ids = uvec2(own, u_mask_mode == 1 ? nucleotide : a_ids.x);
+    vec3 to_cam = normalize(-c);
+    vec3 right = normalize(cross(abs(to_cam.y) < 0.99 ? vec3(0, 1, 0) : vec3(1, 0, 0), to_cam));
+    vec3 up = cross(to_cam, right);
+    float d = length(c);
+    float grow = d > r ? d / sqrt(max(d * d - r * r, 1e-12)) : 1.0;
+    const vec2 corners[6] = vec2[6](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(-1.0, 1.0), vec2(-1.0, 1.0), vec2(1.0, -1.0), vec2(1.0, 1.0));
+    float k = r * grow * 1.02;
+    vec3 p = c + (right * corners[corner_index].x + up * corners[corner_index].y) * k;
+    float zmin = 1e30;
+    for (int i = 0; i < 4; ++i) zmin = min(zmin, -(c + (right * corners[i == 3 ? 5 : i].x + up * corners[i == 3 ? 5 : i].y) * k).z);
+    p *= max(1.0, u_near * 1.001 / max(zmin, 1e-9));
+    v_ray = p;
+    gl_Position = u_proj * vec4(p, 1.0);
+    if (-c.z + r < u_near || -c.z - r > u_far || d <= r * 1.001 || alpha <= 0.0) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
+}
