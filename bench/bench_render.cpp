@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "core/io/cache.hpp"
+#include "core/molecule/template.hpp"
 #include "core/plan/plan.hpp"
 #include "core/synth/generator.hpp"
 #include "render/renderer.hpp"
@@ -25,6 +26,7 @@ render::Renderer& renderer() {
     static render::Renderer r(1280, 720);
     static const bool init = [] {
         r.set_genome(&human());
+        r.set_template(&molecule::builtin_template());
         return true;
     }();
     (void)init;
@@ -47,26 +49,29 @@ void BM_Frame(benchmark::State& st) {
     st.counters["layers"] = stats.layers;
     st.SetLabel(std::string(scale::info(plan.level).name) + (plan.t > 0 ? " (transition)" : ""));
 }
-// Scale x100: the four levels of the renderer so far, and mid-transitions.
-BENCHMARK(BM_Frame)->Arg(0)->Arg(100)->Arg(200)->Arg(300)->Arg(50)->Arg(150)->Arg(250)
+// Scale x100: every level at its typical distance, and mid-transitions.
+BENCHMARK(BM_Frame)->Arg(0)->Arg(100)->Arg(200)->Arg(300)->Arg(400)->Arg(500)->Arg(600)->Arg(700)
+    ->Arg(50)->Arg(150)->Arg(250)->Arg(350)->Arg(455)->Arg(550)->Arg(655)
     ->Unit(benchmark::kMillisecond)->Iterations(5)->Repetitions(3)->UseRealTime();
 
-// The tour loop: a plan per frame, draw, read back (what `tour` pipes to ffmpeg).
+// The tour loop: a plan per frame, draw, read back (what `tour` pipes to
+// ffmpeg), from the nucleus to fibers (3) or to atoms (7).
 void BM_TourFrames(benchmark::State& st) {
     scale::ScaleParams p;
     const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
     auto& r = renderer();
-    const int frames = 60;
-    for (int f = 0; f < frames; ++f) r.draw(plan::build_plan(human(), 3.0 * f / (frames - 1), 0, focus, p), p);  // warm uploads
+    const int frames = 70;
+    const double to = static_cast<double>(st.range(0));
+    for (int f = 0; f < frames; ++f) r.draw(plan::build_plan(human(), to * f / (frames - 1), 0, focus, p), p);  // warm uploads
     for (auto _ : st) {
         for (int f = 0; f < frames; ++f) {
-            r.draw(plan::build_plan(human(), 3.0 * f / (frames - 1), 0, focus, p), p);
+            r.draw(plan::build_plan(human(), to * f / (frames - 1), 0, focus, p), p);
             benchmark::DoNotOptimize(r.read_image().rgba.data());
         }
     }
     st.counters["fps"] = benchmark::Counter(frames, benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_TourFrames)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->UseRealTime();
+BENCHMARK(BM_TourFrames)->Arg(3)->Arg(7)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->UseRealTime();
 
 }  // namespace
 

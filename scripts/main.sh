@@ -2,7 +2,7 @@
 # The main job on a fresh Debian 12 machine: install what is missing, build
 # the release, show the built-in human genome (generated once, then loaded
 # from the cache), and render a still of the nucleus and a tour that zooms
-# from the whole nucleus into one chromosome's fibers.
+# from the whole nucleus through chr7 down to the atoms of its DNA.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -12,7 +12,7 @@ st=./build/release/scaletrotter
 mkdir -p output
 $st info
 $st render --scale nucleus --size 1920x1080 -o output/nucleus.png
-$st tour --from nucleus --to fibers --focus chr7 --seconds 10 --fps 24 --size 1280x720 -o output/tour.mp4
+$st tour --from nucleus --to atoms --focus chr7 --seconds 16 --fps 24 --size 1280x720 -o output/tour.mp4
 echo
 echo "still: $(pwd)/output/nucleus.png"
 echo "tour:  $(pwd)/output/tour.mp4"

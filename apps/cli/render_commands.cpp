@@ -182,7 +182,7 @@ void add_tour(CLI::App& app, Action& action) {
     auto* c = app.add_subcommand("tour", "render a smooth zoom toward the focus as a video (ffmpeg) or PNG frames");
     auto v = std::make_shared<ViewOpts>();
     auto from = std::make_shared<std::string>("nucleus");
-    auto to = std::make_shared<std::string>("fibers");
+    auto to = std::make_shared<std::string>("atoms");
     auto seconds = std::make_shared<double>(20);
     auto fps = std::make_shared<int>(30);
     auto size = std::make_shared<std::string>("1280x720");

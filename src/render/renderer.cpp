@@ -292,7 +292,10 @@ struct Renderer::Impl {
                                {f.m[6], f.m[7], f.m[8]}, i, chromosome_of(g, LevelId::Nucleosome, i)});
         }
         const bool atoms = layer.source == scale::DataSource::Atom;
-        const uint32_t items = atoms ? (params.histones > 0.5 ? n_atoms : n_dna_atoms) : n_nucleotides;
+        // The histone octamer belongs to the atoms level (with element colours);
+        // at nucleotides-with-detail the atoms of the DNA are embedded alone.
+        const bool histones = params.histones > 0.5 && layer.semantic == scale::Semantic::Atoms;
+        const uint32_t items = atoms ? (histones ? n_atoms : n_dna_atoms) : n_nucleotides;
         if (!visible.empty()) {
             if (!nuc_vbo) glGenBuffers(1, &nuc_vbo);
             glBindBuffer(GL_ARRAY_BUFFER, nuc_vbo);

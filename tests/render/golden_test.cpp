@@ -11,6 +11,7 @@
 
 #include "core/io/error.hpp"
 #include "core/io/png.hpp"
+#include "core/molecule/template.hpp"
 #include "core/plan/plan.hpp"
 #include "core/synth/generator.hpp"
 #include "render/context.hpp"
@@ -32,6 +33,7 @@ render::Renderer& renderer() {
     static render::Renderer r(kW, kH);
     static bool init = [] {
         r.set_genome(&human());
+        r.set_template(&molecule::builtin_template());
         return true;
     }();
     (void)init;
@@ -69,6 +71,14 @@ const Golden kGoldens[] = {
     {"chromosome_detail", 2.0, 72, 1.2, "fiber spheres a few pixels wide: edge rounding"},
     {"detail_to_fibers", 2.5, 80, 1.5, "nucleosomes a pixel wide inside flat fibers"},
     {"fibers", 3.0, 80, 1.5, "nucleosomes of the focus chromosome, a pixel or two wide"},
+    {"fibers_to_nucleosomes", 3.5, 96, 2.0, "sub-pixel nucleotides over flat nucleosomes"},
+    {"nucleosomes", 4.0, 96, 2.0, "nucleotides and linker DNA a pixel wide"},
+    {"nucleosomes_to_nucleotides", 4.55, 96, 2.0, "colour change; pixel-wide nucleotides"},
+    {"nucleotides", 5.0, 96, 2.0, "nucleotides in base colours, a few pixels wide"},
+    {"nucleotides_to_detail", 5.5, 96, 2.0, "atoms inside flat nucleotides: mask edges"},
+    {"nucleotides_detail", 6.0, 96, 2.0, "atoms a few pixels wide"},
+    {"detail_to_atoms", 6.55, 96, 2.0, "colour change to element colours"},
+    {"atoms", 7.0, 96, 2.0, "atoms with SSAO"},
 };
 
 [[maybe_unused]] void PrintTo(const Golden& g, std::ostream* os) { *os << g.name; }
@@ -154,6 +164,18 @@ TEST(GlRender, CostFollowsTheScreenNotTheGenome) {
     EXPECT_GT(stats.spheres, 0u);
     EXPECT_LT(stats.spheres, chr7 / 4);
     EXPECT_LT(stats.spheres, human().levels[3].size() / 100);
+}
+
+TEST(GlRender, AtomsLevelDrawsOnlyTheNucleosomesInView) {
+    scale::ScaleParams p;
+    const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
+    const auto& t = molecule::builtin_template();
+    const auto stats = renderer().draw(plan::build_plan(human(), 7.0, 0, focus, p), p);
+    const uint64_t per = t.dna_atoms.size() + t.protein_atoms.size();
+    EXPECT_GT(stats.spheres, 0u);
+    EXPECT_EQ(stats.spheres % per, 0u);
+    EXPECT_LT(stats.spheres / per, 50u);  // of the 500 nucleosomes of the strand
+    EXPECT_TRUE(stats.skipped.empty());
 }
 
 TEST(GlErrors, AreReportedByThePassThatCausedThem) {

@@ -23,7 +23,7 @@ struct ScaleParams {
     double strand_fibers = 5;
     // SSAO: radius in units of the layer's element radius, sample count, strength.
     double ssao_radius = 2.5, ssao_samples = 16, ssao_strength = 1.0;
-    // The histone octamer at the atom levels (1: shown, 0: off).
+    // The histone octamer at the atoms level (1: shown, 0: off).
     double histones = 1;
     // Camera: vertical field of view, and the view direction (degrees).
     double fov_deg = 40, azimuth_deg = 25, elevation_deg = 20;
