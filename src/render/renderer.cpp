@@ -294,7 +294,10 @@ struct Renderer::Impl {
         const bool atoms = layer.source == scale::DataSource::Atom;
         // The histone octamer belongs to the atoms level (with element colours);
         // at nucleotides-with-detail the atoms of the DNA are embedded alone.
-        const bool histones = params.histones > 0.5 && layer.semantic == scale::Semantic::Atoms;
+        // (They join halfway through the colour change into element colours.)
+        const bool histones = params.histones > 0.5 &&
+                              (layer.semantic == scale::Semantic::Atoms ||
+                               (layer.colouring_to == scale::Colouring::Element && layer.colour_mix >= 0.5f));
         const uint32_t items = atoms ? (histones ? n_atoms : n_dna_atoms) : n_nucleotides;
         if (!visible.empty()) {
             if (!nuc_vbo) glGenBuffers(1, &nuc_vbo);
