@@ -54,6 +54,7 @@ if(ST_RENDER)
   find_package(glm REQUIRED)
 endif()
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(HTSLIB REQUIRED IMPORTED_TARGET htslib)
 
 add_subdirectory(src/core)
 if(ST_RENDER)

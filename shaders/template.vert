@@ -10,6 +10,7 @@ layout(location = 3) in vec3 a_rot2;
 layout(location = 4) in uvec2 a_ids;     // nucleosome index, chromosome index
 
 uniform sampler2D u_template;  // row 0: xyz (nm, template frame), radius; row 1: element, nucleotide, base
+uniform sampler2D u_bases;     // base code / 255 per (nucleotide, nucleosome of the scope): reference or template
 uniform mat4 u_view;
 uniform mat4 u_proj;
 uniform vec3 u_origin;
@@ -37,6 +38,7 @@ vec3 base_colour(int b) {
     if (b == 1) return vec3(0.33, 0.52, 0.85);  // C
     if (b == 2) return vec3(0.95, 0.70, 0.25);  // G
     if (b == 3) return vec3(0.86, 0.33, 0.30);  // T
+    if (b == 4) return vec3(0.62, 0.62, 0.62);  // N: not in the reference
     return vec3(0.72, 0.68, 0.80);              // histone protein
 }
 vec3 element_colour(int z) {
@@ -65,7 +67,10 @@ void main() {
     float r = t0.w * u_radius_scale;
     v_centre = c;
     v_radius = r;
-    int element = int(t1.x + 0.5), base = int(t1.z + 0.5);
+    int element = int(t1.x + 0.5);
+    int base = 5;  // histone protein
+    if (t1.y >= 0.0)
+        base = int(texelFetch(u_bases, ivec2(int(t1.y + 0.5), int(a_ids.x - u_scope.x)), 0).r * 255.0 + 0.5);
     vec3 col = mix(colour_for(u_colouring, a_ids.y, element, base), colour_for(u_colouring_to, a_ids.y, element, base), u_colour_mix);
     float alpha = 1.0;
     if (u_fade > 0.0) {

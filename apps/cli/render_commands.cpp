@@ -11,6 +11,7 @@
 
 #include "core/io/cache.hpp"
 #include "core/io/formats.hpp"
+#include "core/io/fasta.hpp"
 #include "core/io/png.hpp"
 #include "core/molecule/template.hpp"
 #include "core/plan/plan.hpp"
@@ -50,6 +51,7 @@ Genome load_source(const Source& s) {
 struct ViewOpts {
     Source source;
     std::string template_file;
+    std::string fasta_file;
     std::string focus;
     double offset = 0;
     scale::ScaleParams params;
@@ -60,6 +62,7 @@ void add_view_options(CLI::App* c, ViewOpts& v) {
     c->add_option("--preset", v.source.preset, "built-in genome preset when no GENOME is given")->capture_default_str();
     c->add_option("--seed", v.source.seed, "built-in genome seed")->capture_default_str();
     c->add_option("--template", v.template_file, "nucleosome structure (PDB or mmCIF) placed at every nucleosome; default: PDB 1AOI");
+    c->add_option("--fasta", v.fasta_file, "reference FASTA (indexed with faidx) for the nucleotide letters; default: the template's sequence");
     c->add_option("--focus", v.focus, "focus chromosome or position: chr7, chr7:55000000, chr7#1 (second copy)");
     c->add_option("--offset", v.offset, "scale offset: changes the representation, not the size on screen")
         ->capture_default_str();
@@ -167,6 +170,9 @@ void add_render(CLI::App& app, Action& action) {
             r.set_genome(&g);
             molecule::NucleosomeTemplate own;
             r.set_template(&template_for(*v, own));
+            std::unique_ptr<io::Fasta> fasta;
+            if (!v->fasta_file.empty()) fasta = std::make_unique<io::Fasta>(v->fasta_file);
+            r.set_sequence(fasta.get());
             const auto stats = r.draw(p, v->params);
             for (const auto& sk : stats.skipped) spdlog::warn("not drawn: {}", sk);
             const auto img = r.read_image();
@@ -208,6 +214,9 @@ void add_tour(CLI::App& app, Action& action) {
             r.set_genome(&g);
             molecule::NucleosomeTemplate own;
             r.set_template(&template_for(*v, own));
+            std::unique_ptr<io::Fasta> fasta;
+            if (!v->fasta_file.empty()) fasta = std::make_unique<io::Fasta>(v->fasta_file);
+            r.set_sequence(fasta.get());
             const int frames = std::max(1, static_cast<int>(std::lround(*seconds * *fps)));
             FILE* pipe = nullptr;
             std::string tmp;

@@ -24,6 +24,7 @@ add_library(st_core STATIC
   io/formats.cpp
   io/cache.cpp
   io/png.cpp
+  io/fasta.cpp
   synth/hilbert.cpp
   synth/territories.cpp
   synth/generator.cpp
@@ -34,4 +35,4 @@ add_library(st_core STATIC
   molecule/template.cpp
   ${ST_EMBED_CPP})
 target_include_directories(st_core PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${FAST_FLOAT_INCLUDE})
-target_link_libraries(st_core PUBLIC fmt::fmt Threads::Threads PRIVATE st_warnings nlohmann_json::nlohmann_json PkgConfig::XXHASH PkgConfig::STB)
+target_link_libraries(st_core PUBLIC fmt::fmt Threads::Threads PRIVATE st_warnings nlohmann_json::nlohmann_json PkgConfig::XXHASH PkgConfig::STB PkgConfig::HTSLIB)

@@ -167,8 +167,8 @@ struct Renderer::Impl {
         glDeleteProgram(ssao_prog);
         glDeleteProgram(composite_prog);
         glDeleteProgram(template_prog);
-        const GLuint tt[2] = {tex_nucleotides, tex_atoms};
-        glDeleteTextures(2, tt);
+        const GLuint tt[3] = {tex_nucleotides, tex_atoms, tex_bases};
+        glDeleteTextures(3, tt);
         const GLuint bb[2] = {nuc_vbo, link_vbo};
         glDeleteBuffers(2, bb);
     }
@@ -215,6 +215,8 @@ struct Renderer::Impl {
         std::vector<molecule::Frame> frames;
         std::vector<Instance> links;
     } strand;
+    const io::Fasta* fasta = nullptr;
+    GLuint tex_bases = 0;
 
     static GLuint template_texture(const std::vector<std::array<float, 8>>& items) {
         // Row 0: xyz, radius; row 1: element, nucleotide (-1: none), base code, 0.
@@ -271,6 +273,16 @@ struct Renderer::Impl {
             strand.range = r;
             strand.frames = molecule::nucleosome_frames(g, r);
             strand.links.clear();
+            // Bases of every nucleotide of the strand: the reference (FASTA) or the template's.
+            const auto codes = molecule::strand_bases(g, r, *tmpl, fasta);
+            std::vector<uint8_t> texels(codes.size());
+            for (size_t k = 0; k < codes.size(); ++k) texels[k] = codes[k];
+            if (tex_bases) glDeleteTextures(1, &tex_bases);
+            tex_bases = make_texture(GL_R8, GL_RED, GL_UNSIGNED_BYTE, static_cast<int>(n_nucleotides), static_cast<int>(r.size()), GL_NEAREST);
+            glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+            glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, static_cast<int>(n_nucleotides), static_cast<int>(r.size()), GL_RED,
+                            GL_UNSIGNED_BYTE, texels.data());
+            check_gl("strand bases");
             for (const auto& s : molecule::linker_dna(g, r, strand.frames, *tmpl))
                 strand.links.push_back({s.pos.x, s.pos.y, s.pos.z, s.radius, s.nucleosome, chromosome_of(g, LevelId::Nucleosome, s.nucleosome)});
         }
@@ -308,6 +320,9 @@ struct Renderer::Impl {
             glActiveTexture(GL_TEXTURE0);
             glBindTexture(GL_TEXTURE_2D, atoms ? tex_atoms : tex_nucleotides);
             glUniform1i(glGetUniformLocation(tp, "u_template"), 0);
+            glActiveTexture(GL_TEXTURE1);
+            glBindTexture(GL_TEXTURE_2D, tex_bases);
+            glUniform1i(glGetUniformLocation(tp, "u_bases"), 1);
             glUniform1ui(glGetUniformLocation(tp, "u_items"), items);
             glUniform1ui(glGetUniformLocation(tp, "u_parent_items"), n_nucleotides);
             // Atoms over nucleotides are masked by their nucleotide; others by their nucleosome.
@@ -400,6 +415,10 @@ std::string Renderer::gl_description() const {
 }
 
 void Renderer::set_template(const molecule::NucleosomeTemplate* t) { impl_->set_template(t); }
+void Renderer::set_sequence(const io::Fasta* fasta) {
+    impl_->fasta = fasta;
+    impl_->strand = {};  // bases are taken again
+}
 
 void Renderer::set_genome(const Genome* g) {
     for (auto& [k, b] : impl_->buffers) glDeleteBuffers(1, &b.vbo);

@@ -17,6 +17,9 @@
 namespace st::molecule {
 struct NucleosomeTemplate;
 }
+namespace st::io {
+class Fasta;
+}
 
 namespace st::render {
 
@@ -45,6 +48,8 @@ public:
     // The nucleosome template drawn at the nucleotide and atom levels (caller-owned;
     // null: those layers are skipped and reported in FrameStats::skipped).
     void set_template(const molecule::NucleosomeTemplate* t);
+    // Nucleotide letters from a reference (caller-owned); null: the template's own sequence.
+    void set_sequence(const io::Fasta* fasta);
     // Draws one frame into the renderer's framebuffer; throws GlError on any GL error.
     FrameStats draw(const plan::RenderPlan& plan, const scale::ScaleParams& params);
     Image read_image();

@@ -69,3 +69,18 @@ std::vector<LinkerSphere> linker_dna(const Genome& g, Range nucleosomes, const s
                                      const NucleosomeTemplate& t);
 
 }  // namespace st::molecule
+
+namespace st::io {
+class Fasta;
+}
+
+namespace st::molecule {
+
+// Base of every template nucleotide at every nucleosome of a range, as codes
+// A=0, C=1, G=2, T=3, other=4, row-major (nucleosome, nucleotide). With a
+// FASTA, the first strand reads the reference from the nucleosome's start,
+// the second its complement; without one, the template's own sequence.
+std::vector<uint8_t> strand_bases(const Genome& g, Range nucleosomes, const NucleosomeTemplate& t, const io::Fasta* fasta);
+uint8_t base_code(char b);
+
+}  // namespace st::molecule

@@ -8,6 +8,9 @@
 #include <map>
 
 #include "core/io/error.hpp"
+#include "core/io/fasta.hpp"
+#include <filesystem>
+#include <unistd.h>
 #include "core/synth/generator.hpp"
 
 using namespace st;
@@ -84,4 +87,36 @@ TEST(Template, FramesAreContinuousAlongTheFiber) {
     const auto links = linker_dna(g, r, frames, builtin_template());
     EXPECT_GT(links.size(), 499u * 10);  // tens of base pairs each, two strands
     for (const auto& s : links) EXPECT_LT(s.nucleosome, 500u);
+}
+
+TEST(Template, NucleotideLettersFromAFasta) {
+    // The index (.fai) is written next to the FASTA: use a copy.
+    const auto dir = std::filesystem::temp_directory_path() / ("st_fasta_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const auto fa = dir / "tiny.fa";
+    std::filesystem::copy_file(ST_TEST_DATA "/fasta/tiny.fa", fa, std::filesystem::copy_options::overwrite_existing);
+    const io::Fasta fasta(fa.string());
+    const std::string head = fasta.fetch("chr21", 0, 10);
+    ASSERT_EQ(head.size(), 10u);
+    EXPECT_EQ(fasta.fetch("21", 0, 10), head);
+    EXPECT_THROW(fasta.fetch("chr22", 0, 10), io::InputError);
+
+    synth::GeneratorOptions o;
+    synth::apply_preset("mini", o);
+    o.only = {"chr21"};
+    const Genome g = synth::generate(o);
+    const auto& t = builtin_template();
+    const auto codes = strand_bases(g, {0, 2}, t, &fasta);
+    ASSERT_EQ(codes.size(), 2 * t.nucleotides.size());
+    const std::string ref = fasta.fetch("chr21", 0, 146);
+    for (size_t k = 0; k < 146; ++k) EXPECT_EQ(codes[k], base_code(ref[k]));
+    // The second strand pairs antiparallel: its first nucleotide with the first strand's last.
+    EXPECT_EQ(codes[146], 3 - base_code(ref[145]));
+    EXPECT_EQ(codes[291], 3 - base_code(ref[0]));
+    // The second nucleosome starts 200 bp further.
+    EXPECT_EQ(codes[292], base_code(fasta.fetch("chr21", 200, 201)[0]));
+    // Without a FASTA: the template's own sequence.
+    const auto own = strand_bases(g, {0, 1}, t, nullptr);
+    EXPECT_EQ(own[0], base_code(t.sequence[0]));
+    std::filesystem::remove_all(dir);
 }
