@@ -22,6 +22,8 @@ uniform float u_highlight_amount;
 uniform uvec2 u_scope;      // [begin, end) of the layer's scope (for the end fade)
 uniform float u_fade;       // elements over which each end fades (0: none)
 
+#include "impostor.glsl"
+
 out vec3 v_centre;
 out vec3 v_ray;
 out float v_radius;
@@ -48,25 +50,10 @@ void main() {
     }
     v_colour = vec4(col, alpha);
     v_ids = uvec2(id, u_mask_parent ? a_ids.x : id);
-    // Billboard in the plane through the sphere's centre, facing the camera;
-    // the quad circumscribes the silhouette as seen in perspective.
-    vec3 to_cam = normalize(-c);
-    vec3 right = normalize(cross(abs(to_cam.y) < 0.99 ? vec3(0, 1, 0) : vec3(1, 0, 0), to_cam));
-    vec3 up = cross(to_cam, right);
-    float d = length(c);
-    float grow = d > r ? d / sqrt(max(d * d - r * r, 1e-12)) : 1.0;
+    // A quad (triangle strip) wastes fewer fragments than a triangle: 21% of its area, not 40%.
     const vec2 corners[4] = vec2[4](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(-1.0, 1.0), vec2(1.0, 1.0));
-    float k = r * grow * 1.02;
-    vec3 p = c + (right * corners[gl_VertexID].x + up * corners[gl_VertexID].y) * k;
-    // A sphere cut by the near plane (the section): push its quad behind the
-    // plane by scaling about the eye, which keeps its footprint on screen.
-    float zmin = 1e30;
-    for (int i = 0; i < 4; ++i) zmin = min(zmin, -(c + (right * corners[i].x + up * corners[i].y) * k).z);
-    p *= max(1.0, u_near * 1.001 / max(zmin, 1e-9));
+    vec3 p = impostor_corner(c, r, corners[gl_VertexID], u_near);
     v_ray = p;
     gl_Position = u_proj * vec4(p, 1.0);
-    // Not drawn: spheres wholly in front of the near plane or behind the far
-    // plane (outside the section), spheres around the camera, faded ones.
-    if (-c.z + r < u_near || -c.z - r > u_far || d <= r * 1.001 || alpha <= 0.0)
-        gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
+    if (impostor_culled(c, r, u_near, u_far) || alpha <= 0.0) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
 }

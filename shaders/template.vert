@@ -27,6 +27,8 @@ uniform uvec2 u_scope;        // nucleosome range of the layer (end fade, local 
 uniform float u_fade;         // nucleosomes over which each end fades
 uniform float u_radius_scale;
 
+#include "impostor.glsl"
+
 out vec3 v_centre;
 out vec3 v_ray;
 out float v_radius;
@@ -82,18 +84,9 @@ void main() {
     uint own = local_nuc * u_items + uint(item);
     uint nucleotide = t1.y < 0.0 ? 0xFFFFFFFFu : local_nuc * u_parent_items + uint(t1.y + 0.5);
     v_ids = uvec2(own, u_mask_mode == 1 ? nucleotide : a_ids.x);
-    vec3 to_cam = normalize(-c);
-    vec3 right = normalize(cross(abs(to_cam.y) < 0.99 ? vec3(0, 1, 0) : vec3(1, 0, 0), to_cam));
-    vec3 up = cross(to_cam, right);
-    float d = length(c);
-    float grow = d > r ? d / sqrt(max(d * d - r * r, 1e-12)) : 1.0;
     const vec2 corners[6] = vec2[6](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(-1.0, 1.0), vec2(-1.0, 1.0), vec2(1.0, -1.0), vec2(1.0, 1.0));
-    float k = r * grow * 1.02;
-    vec3 p = c + (right * corners[corner_index].x + up * corners[corner_index].y) * k;
-    float zmin = 1e30;
-    for (int i = 0; i < 4; ++i) zmin = min(zmin, -(c + (right * corners[i == 3 ? 5 : i].x + up * corners[i == 3 ? 5 : i].y) * k).z);
-    p *= max(1.0, u_near * 1.001 / max(zmin, 1e-9));
+    vec3 p = impostor_corner(c, r, corners[corner_index], u_near);
     v_ray = p;
     gl_Position = u_proj * vec4(p, 1.0);
-    if (-c.z + r < u_near || -c.z - r > u_far || d <= r * 1.001 || alpha <= 0.0) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
+    if (impostor_culled(c, r, u_near, u_far) || alpha <= 0.0) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
 }

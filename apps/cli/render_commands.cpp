@@ -99,14 +99,27 @@ plan::Focus focus_for(const Genome& g, const ViewOpts& v) {
     }
 }
 
-// The template the renderer places at nucleosomes: the user's file or 1AOI.
-const molecule::NucleosomeTemplate& template_for(const ViewOpts& v, molecule::NucleosomeTemplate& storage) {
-    if (v.template_file.empty()) return molecule::builtin_template();
-    storage = molecule::load_template(v.template_file);
-    spdlog::info("template {}: {} nucleotides, {} DNA atoms, {} protein atoms", v.template_file, storage.nucleotides.size(),
-                 storage.dna_atoms.size(), storage.protein_atoms.size());
-    return storage;
-}
+// What render and tour draw with: the renderer, and the template (the
+// user's file or 1AOI) and reference sequence it was given.
+struct Scene {
+    molecule::NucleosomeTemplate own_template;
+    std::unique_ptr<io::Fasta> fasta;
+    render::Renderer renderer;
+
+    Scene(const Genome& g, const ViewOpts& v, int w, int h) : renderer(w, h) {
+        renderer.set_genome(&g);
+        const molecule::NucleosomeTemplate* t = &molecule::builtin_template();
+        if (!v.template_file.empty()) {
+            own_template = molecule::load_template(v.template_file);
+            spdlog::info("template {}: {} nucleotides, {} DNA atoms, {} protein atoms", v.template_file,
+                         own_template.nucleotides.size(), own_template.dna_atoms.size(), own_template.protein_atoms.size());
+            t = &own_template;
+        }
+        renderer.set_template(t);
+        if (!v.fasta_file.empty()) fasta = std::make_unique<io::Fasta>(v.fasta_file);
+        renderer.set_sequence(fasta.get());
+    }
+};
 
 void check_params(const scale::ScaleParams& p) {
     if (auto err = scale::check(p); !err.empty()) throw CLI::ValidationError("parameters", err);
@@ -166,13 +179,8 @@ void add_render(CLI::App& app, Action& action) {
         action = [v, s, w, h, out] {
             const Genome g = load_source(v->source);
             const auto p = plan::build_plan(g, s, v->offset, focus_for(g, *v), v->params);
-            render::Renderer r(w, h);
-            r.set_genome(&g);
-            molecule::NucleosomeTemplate own;
-            r.set_template(&template_for(*v, own));
-            std::unique_ptr<io::Fasta> fasta;
-            if (!v->fasta_file.empty()) fasta = std::make_unique<io::Fasta>(v->fasta_file);
-            r.set_sequence(fasta.get());
+            Scene scene(g, *v, w, h);
+            render::Renderer& r = scene.renderer;
             const auto stats = r.draw(p, v->params);
             for (const auto& sk : stats.skipped) spdlog::warn("not drawn: {}", sk);
             const auto img = r.read_image();
@@ -210,13 +218,8 @@ void add_tour(CLI::App& app, Action& action) {
         action = [=] {
             const Genome g = load_source(v->source);
             const plan::Focus focus = focus_for(g, *v);
-            render::Renderer r(w, h);
-            r.set_genome(&g);
-            molecule::NucleosomeTemplate own;
-            r.set_template(&template_for(*v, own));
-            std::unique_ptr<io::Fasta> fasta;
-            if (!v->fasta_file.empty()) fasta = std::make_unique<io::Fasta>(v->fasta_file);
-            r.set_sequence(fasta.get());
+            Scene scene(g, *v, w, h);
+            render::Renderer& r = scene.renderer;
             const int frames = std::max(1, static_cast<int>(std::lround(*seconds * *fps)));
             FILE* pipe = nullptr;
             std::string tmp;

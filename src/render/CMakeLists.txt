@@ -1,6 +1,6 @@
 # st_render: the only code that includes GL. It draws render plans.
 set(ST_SHADERS_CPP ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
-file(GLOB ST_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+file(GLOB ST_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
 add_custom_command(
   OUTPUT ${ST_SHADERS_CPP}
   COMMAND ${CMAKE_COMMAND} -DOUT=${ST_SHADERS_CPP} -DSHADERS=${PROJECT_SOURCE_DIR}/shaders

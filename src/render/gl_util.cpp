@@ -18,14 +18,44 @@ void check_gl(const char* where) {
 }
 
 const std::string& shader_source(const std::string& name) {
+    // Files as embedded, with each line `#include "file"` replaced by that file.
     static const std::map<std::string, std::string> files = [] {
-        std::map<std::string, std::string> m;
-        for (const auto& f : embedded_shaders()) m.emplace(f.name, f.text);
+        std::map<std::string, std::string> raw, m;
+        for (const auto& f : embedded_shaders()) raw.emplace(f.name, f.text);
+        for (const auto& [n, text] : raw) {
+            std::string out;
+            size_t pos = 0;
+            while (pos < text.size()) {
+                size_t end = text.find('\n', pos);
+                if (end == std::string::npos) end = text.size();
+                const std::string line = text.substr(pos, end - pos);
+                if (line.rfind("#include \"", 0) == 0) {
+                    const std::string inc = line.substr(10, line.rfind('"') - 10);
+                    const auto it = raw.find(inc);
+                    if (it == raw.end()) throw GlError(fmt::format("shaders/{}: no shader file {} to include", n, inc));
+                    out += it->second + "\n";
+                } else {
+                    out += line + "\n";
+                }
+                pos = end + 1;
+            }
+            m.emplace(n, out);
+        }
         return m;
     }();
     const auto it = files.find(name);
     if (it == files.end()) throw GlError("no embedded shader " + name);
     return it->second;
+}
+
+// The info log of a shader or a program.
+template <class GetIv, class GetLog>
+static std::string info_log(GLuint object, GetIv get_iv, GetLog get_log) {
+    GLint len = 0;
+    get_iv(object, GL_INFO_LOG_LENGTH, &len);
+    std::vector<char> log(static_cast<size_t>(std::max(len, 1)));
+    get_log(object, len, nullptr, log.data());
+    return log.data();
 }
 
 static GLuint compile(GLenum type, const std::string& name) {
@@ -37,12 +67,9 @@ static GLuint compile(GLenum type, const std::string& name) {
     GLint ok = 0;
     glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
     if (!ok) {
-        GLint len = 0;
-        glGetShaderiv(s, GL_INFO_LOG_LENGTH, &len);
-        std::vector<char> log(static_cast<size_t>(std::max(len, 1)));
-        glGetShaderInfoLog(s, len, nullptr, log.data());
+        const std::string log = info_log(s, glGetShaderiv, glGetShaderInfoLog);
         glDeleteShader(s);
-        throw GlError(fmt::format("shaders/{}: {}", name, log.data()));
+        throw GlError(fmt::format("shaders/{}: {}", name, log));
     }
     return s;
 }
@@ -59,12 +86,9 @@ GLuint make_program(const std::string& vertex_file, const std::string& fragment_
     GLint ok = 0;
     glGetProgramiv(p, GL_LINK_STATUS, &ok);
     if (!ok) {
-        GLint len = 0;
-        glGetProgramiv(p, GL_INFO_LOG_LENGTH, &len);
-        std::vector<char> log(static_cast<size_t>(std::max(len, 1)));
-        glGetProgramInfoLog(p, len, nullptr, log.data());
+        const std::string log = info_log(p, glGetProgramiv, glGetProgramInfoLog);
         glDeleteProgram(p);
-        throw GlError(fmt::format("linking {} + {}: {}", vertex_file, fragment_file, log.data()));
+        throw GlError(fmt::format("linking {} + {}: {}", vertex_file, fragment_file, log));
     }
     check_gl("make_program");
     return p;
