@@ -53,6 +53,49 @@ TEST(Template, BuiltIn1AOIHas292NucleotidesAndItsAtoms) {
     EXPECT_GT(t.exit.y, t.entry.y);  // y points from entry to exit
 }
 
+namespace {
+
+// A second structure in another format: 1AOI's atoms as a minimal mmCIF,
+// less the last base pair at one end (145 bp, 290 nucleotides).
+std::string trimmed_mmcif() {
+    std::ifstream in(ST_SHARED_DATA "/pdb/1AOI.pdb");
+    std::string out =
+        "data_trimmed\nloop_\n_atom_site.group_PDB\n_atom_site.id\n_atom_site.type_symbol\n_atom_site.label_atom_id\n"
+        "_atom_site.label_alt_id\n_atom_site.label_comp_id\n_atom_site.label_asym_id\n_atom_site.label_seq_id\n"
+        "_atom_site.Cartn_x\n_atom_site.Cartn_y\n_atom_site.Cartn_z\n_atom_site.occupancy\n_atom_site.B_iso_or_equiv\n"
+        "_atom_site.auth_seq_id\n_atom_site.auth_asym_id\n_atom_site.pdbx_PDB_model_num\n";
+    std::string line;
+    int id = 0;
+    while (std::getline(in, line)) {
+        if (line.rfind("ATOM", 0) != 0) continue;
+        auto field = [&](size_t a, size_t n) {
+            std::string f = line.substr(a, n);
+            f.erase(0, f.find_first_not_of(' '));
+            f.erase(f.find_last_not_of(' ') + 1);
+            return f;
+        };
+        const std::string chain = field(21, 1), seq = field(22, 4);
+        if ((chain == "I" && seq == "146") || (chain == "J" && seq == "147")) continue;  // chain J is numbered 147-292
+        out += "ATOM " + std::to_string(++id) + " " + field(76, 2) + " \"" + field(12, 4) + "\" . " + field(17, 3) + " " + chain +
+               " " + seq + " " + field(30, 8) + " " + field(38, 8) + " " + field(46, 8) + " 1.0 20.0 " + seq + " " + chain + " 1\n";
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST(Template, ASecondStructureInMmcif) {
+    const auto path = std::filesystem::temp_directory_path() / ("st_trimmed_" + std::to_string(::getpid()) + ".cif");
+    std::ofstream(path) << trimmed_mmcif();
+    const NucleosomeTemplate t = load_template(path.string());
+    std::filesystem::remove(path);
+    EXPECT_EQ(t.nucleotides.size(), 290u);
+    EXPECT_EQ(t.sequence.size(), 145u);
+    EXPECT_GE(t.protein_atoms.size(), 6386u);
+    EXPECT_LT(t.dna_atoms.size(), builtin_template().dna_atoms.size());
+    EXPECT_GT(t.radius, 4.5f);
+}
+
 TEST(Template, AnyStructureFileIsReadTheSameWay) {
     // The same entry as a file on disk (the PDB reader and mmCIF-capable path).
     const NucleosomeTemplate t = load_template(ST_SHARED_DATA "/pdb/1AOI.pdb");
