@@ -32,7 +32,13 @@ add_library(st_core STATIC
   scale/semantic.cpp
   plan/build_plan.cpp
   plan/plan_json.cpp
-  molecule/template.cpp
   ${ST_EMBED_CPP})
 target_include_directories(st_core PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${FAST_FLOAT_INCLUDE})
 target_link_libraries(st_core PUBLIC fmt::fmt Threads::Threads PRIVATE st_warnings nlohmann_json::nlohmann_json PkgConfig::XXHASH PkgConfig::STB PkgConfig::HTSLIB)
+
+# st_molecule: the nucleosome template (gemmi reads PDB and mmCIF). Apart
+# from st_core so that the readers' fuzz build (clang) does not compile
+# gemmi, whose 0.5 headers clang rejects in C++20.
+add_library(st_molecule STATIC molecule/template.cpp)
+target_include_directories(st_molecule PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(st_molecule PUBLIC st_core PRIVATE st_warnings)
