@@ -6,11 +6,10 @@
 #include <memory>
 #include <spdlog/spdlog.h>
 
-#include "core/io/cache.hpp"
 #include "core/io/error.hpp"
 #include "core/io/formats.hpp"
 #include "core/synth/generator.hpp"
-#include "progress.hpp"
+#include "builtin.hpp"
 #include "summary.hpp"
 
 namespace st::cli {
@@ -36,13 +35,6 @@ synth::GeneratorOptions to_generator(const GenOpts& g) {
     o.seed = g.seed;
     o.threads = g.threads;
     return o;
-}
-
-Genome generate_with_progress(const synth::GeneratorOptions& o) {
-    ProgressBar bar("generating genome");
-    Genome g = synth::generate(o, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
-    bar.finish();
-    return g;
 }
 
 struct LoadOpts {
@@ -119,10 +111,7 @@ void add_info(CLI::App& app, Action& action) {
                 if (*no_cache) {
                     genome = generate_with_progress(opts);
                 } else {
-                    auto r = io::cached_genome(synth::options_key(opts), [&] { return generate_with_progress(opts); });
-                    if (!r.note.empty()) notes.push_back(r.note);
-                    notes.push_back(r.from_cache ? "loaded from cache " + r.path : "generated and cached in " + r.path);
-                    genome = std::move(r.genome);
+                    genome = builtin_genome(opts, notes);
                 }
             } else {
                 io::ImportReport report;

@@ -9,7 +9,6 @@
 #include <memory>
 #include <spdlog/spdlog.h>
 
-#include "core/io/cache.hpp"
 #include "core/io/formats.hpp"
 #include "core/io/fasta.hpp"
 #include "core/io/png.hpp"
@@ -17,6 +16,7 @@
 #include "core/plan/plan.hpp"
 #include "core/plan/plan_json.hpp"
 #include "core/synth/generator.hpp"
+#include "builtin.hpp"
 #include "progress.hpp"
 #include "render/renderer.hpp"
 
@@ -40,12 +40,10 @@ Genome load_source(const Source& s) {
     synth::GeneratorOptions o;
     if (!synth::apply_preset(s.preset, o)) throw CLI::ValidationError("--preset", "unknown preset '" + s.preset + "'");
     o.seed = s.seed;
-    auto r = io::cached_genome(synth::options_key(o), [&] {
-        ProgressBar bar("generating genome");
-        return synth::generate(o, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
-    });
-    if (!r.note.empty()) spdlog::info("{}", r.note);
-    return std::move(r.genome);
+    std::vector<std::string> notes;
+    Genome g = builtin_genome(o, notes);
+    for (const auto& n : notes) spdlog::info("{}", n);
+    return g;
 }
 
 struct ViewOpts {

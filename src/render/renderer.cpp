@@ -285,6 +285,11 @@ struct Renderer::Impl {
             check_gl("strand bases");
             for (const auto& s : molecule::linker_dna(g, r, strand.frames, *tmpl))
                 strand.links.push_back({s.pos.x, s.pos.y, s.pos.z, s.radius, s.nucleosome, chromosome_of(g, LevelId::Nucleosome, s.nucleosome)});
+            // The linker DNA of a strand is uploaded once, with it.
+            if (!link_vbo) glGenBuffers(1, &link_vbo);
+            glBindBuffer(GL_ARRAY_BUFFER, link_vbo);
+            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(strand.links.size() * sizeof(Instance)), strand.links.data(),
+                         GL_STATIC_DRAW);
         }
         // Per-instance culling: only nucleosomes whose template sphere meets the view.
         struct NucInstance {
@@ -346,10 +351,7 @@ struct Renderer::Impl {
         }
         if (layer.links && !strand.links.empty()) {
             // Linker DNA: plain spheres, masked by the nucleosome they leave.
-            if (!link_vbo) glGenBuffers(1, &link_vbo);
             glBindBuffer(GL_ARRAY_BUFFER, link_vbo);
-            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(strand.links.size() * sizeof(Instance)), strand.links.data(),
-                         GL_STATIC_DRAW);
             const GLuint sp = sphere_prog;
             common(sp);
             glUniform1f(glGetUniformLocation(sp, "u_fade"), 0.0f);
