@@ -97,7 +97,7 @@ void BM_GssParse(benchmark::State& st) {
 BENCHMARK(BM_GssParse)->Unit(benchmark::kMillisecond)->Repetitions(5)->UseRealTime();
 
 void BM_TdgParse(benchmark::State& st) {
-    const std::string text = io::read_file(ST_SHARED_DATA "/3dg/gm12878_cell1_chr1-9.3dg");
+    const std::string text = io::read_file(ST_DATA_DIR "/structures/gm12878_cell1_chr1-9.3dg");
     for (auto _ : st) {
         io::ImportReport r;
         Genome g = io::parse_3dg(text, "cell.3dg", {}, {}, r);

@@ -12,14 +12,14 @@ add_executable(st_tests
 target_link_libraries(st_tests PRIVATE st_molecule st_core st_warnings_base GTest::gtest_main)
 target_compile_definitions(st_tests PRIVATE
   ST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  ST_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+  ST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 include(GoogleTest)
 gtest_discover_tests(st_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The CLI as a user calls it: exit codes, messages, JSON.
 add_test(NAME cli.end_to_end
   COMMAND ${CMAKE_COMMAND} -E env ST_BIN=$<TARGET_FILE:scaletrotter> ST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data
-          ST_SHARED=${PROJECT_SOURCE_DIR}/../shared/data bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh)
+          ST_STRUCTURES=${PROJECT_SOURCE_DIR}/data/structures bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh)
 # The core may not include graphics or window headers.
 add_test(NAME layering.core_has_no_gl
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.sh ${PROJECT_SOURCE_DIR})

@@ -2,7 +2,7 @@
 # The command line as a user and a script call it: exit status (0 ok, 1 bad
 # input, 2 wrong usage), messages naming file and line, and --json output.
 set -u
-bin=${ST_BIN:?}; data=${ST_DATA:?}; shared=${ST_SHARED:?}
+bin=${ST_BIN:?}; data=${ST_DATA:?}; structures=${ST_STRUCTURES:?}
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 export XDG_CACHE_HOME=$tmp/cache
 pass=0; fail=0
@@ -49,9 +49,9 @@ check convert-bad-ext 2 "$bin" convert "$tmp/mini.stg" "$tmp/mini.xyz"
 check info-dipc 0 "$bin" info "$data/3dg/dipc_excerpt.3dg" --json
 expect_eq dipc-loci "$(jq '.levels[1].count' "$tmp/out")" 32
 expect_eq dipc-chroms "$(jq -r '[.chromosomes[] | "\(.name):\(.copy)"] | join(",")' "$tmp/out")" "chr1:maternal,chr1:paternal"
-check info-real-cell 0 "$bin" info "$shared/3dg/gm12878_cell1_chr1-9.3dg" --json
+check info-real-cell 0 "$bin" info "$structures/gm12878_cell1_chr1-9.3dg" --json
 expect_eq real-cell-chroms "$(jq '.chromosomes | length' "$tmp/out")" 18
-expect_eq real-cell-loci "$(jq '.levels[1].count' "$tmp/out")" "$(wc -l < "$shared/3dg/gm12878_cell1_chr1-9.3dg")"
+expect_eq real-cell-loci "$(jq '.levels[1].count' "$tmp/out")" "$(wc -l < "$structures/gm12878_cell1_chr1-9.3dg")"
 check info-text 0 "$bin" info "$data/gss/single_level_0based.gss"
 expect_text info-note "$tmp/err" "fitted the structure to a 6000 nm nucleus"
 expect_text info-summary "$tmp/out" "chromosomes: 2"

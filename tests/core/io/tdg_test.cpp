@@ -50,7 +50,7 @@ TEST(Tdg, HickitNamesUnsortedRowsAndGaps) {
 }
 
 TEST(Tdg, RealCellHasEveryRowAndChromosome) {
-    const std::string path = ST_SHARED_DATA "/3dg/gm12878_cell1_chr1-9.3dg";
+    const std::string path = ST_DATA_DIR "/structures/gm12878_cell1_chr1-9.3dg";
     std::ifstream in(path);
     ASSERT_TRUE(in) << "needs " << path;
     std::map<std::string, size_t> rows;

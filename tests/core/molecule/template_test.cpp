@@ -58,7 +58,7 @@ namespace {
 // A second structure in another format: 1AOI's atoms as a minimal mmCIF,
 // less the last base pair at one end (145 bp, 290 nucleotides).
 std::string trimmed_mmcif() {
-    std::ifstream in(ST_SHARED_DATA "/pdb/1AOI.pdb");
+    std::ifstream in(ST_DATA_DIR "/pdb/1AOI.pdb");
     std::string out =
         "data_trimmed\nloop_\n_atom_site.group_PDB\n_atom_site.id\n_atom_site.type_symbol\n_atom_site.label_atom_id\n"
         "_atom_site.label_alt_id\n_atom_site.label_comp_id\n_atom_site.label_asym_id\n_atom_site.label_seq_id\n"
@@ -98,7 +98,7 @@ TEST(Template, ASecondStructureInMmcif) {
 
 TEST(Template, AnyStructureFileIsReadTheSameWay) {
     // The same entry as a file on disk (the PDB reader and mmCIF-capable path).
-    const NucleosomeTemplate t = load_template(ST_SHARED_DATA "/pdb/1AOI.pdb");
+    const NucleosomeTemplate t = load_template(ST_DATA_DIR "/pdb/1AOI.pdb");
     EXPECT_EQ(t.nucleotides.size(), 292u);
     EXPECT_EQ(t.dna_atoms.size(), builtin_template().dna_atoms.size());
     // A structure with one DNA chain is no nucleosome template.

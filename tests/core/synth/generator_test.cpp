@@ -209,8 +209,8 @@ TEST(Generator, ContactProbabilityFallsAsInverseGenomicDistance) {
 
 TEST(Generator, RadialPositionFollowsGeneDensity) {
     // Gene density from the real gene table, independent of the embedded counts.
-    std::ifstream in(ST_SHARED_DATA "/genome/genes_GRCh38.tsv");
-    ASSERT_TRUE(in) << "needs ../shared/data/genome/genes_GRCh38.tsv";
+    std::ifstream in(ST_DATA_DIR "/genome/genes_GRCh38.tsv");
+    ASSERT_TRUE(in) << "needs data/genome/genes_GRCh38.tsv";
     std::map<std::string, double> genes;
     std::string line;
     while (std::getline(in, line)) {
