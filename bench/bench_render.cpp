@@ -8,7 +8,11 @@
 #include "core/molecule/template.hpp"
 #include "core/plan/plan.hpp"
 #include "core/synth/generator.hpp"
+#include "core/frame/build_frame.hpp"
+#include "render/context.hpp"
 #include "render/renderer.hpp"
+
+#include <cstdlib>
 
 using namespace st;
 
@@ -22,15 +26,21 @@ const Genome& human() {
     return g;
 }
 
-render::Renderer& renderer() {
-    static render::Renderer r(1280, 720);
-    static const bool init = [] {
-        r.set_genome(&human());
-        r.set_template(&molecule::builtin_template());
-        return true;
-    }();
-    (void)init;
-    return r;
+// One context, renderer and frame cache; llvmpipe with one thread per core
+// unless LP_NUM_THREADS says otherwise.
+struct Gl {
+    render::HeadlessContext context{(::setenv("LP_NUM_THREADS", "2", 0), render::GlApi::Desktop33)};
+    render::Renderer renderer{context, {1280, 720}};
+    frame::FrameCache cache;
+    frame::Assets assets{&molecule::builtin_template(), nullptr};
+    // A frame is built from the plan and drawn: what `render` and `tour` do.
+    render::FrameStats draw(const plan::RenderPlan& p, const scale::ScaleParams& params) {
+        return renderer.draw(frame::build_frame(human(), p, params, assets, {1280, 720}, cache));
+    }
+};
+Gl& gl() {
+    static Gl g;
+    return g;
 }
 
 void BM_Frame(benchmark::State& st) {
@@ -38,11 +48,11 @@ void BM_Frame(benchmark::State& st) {
     scale::ScaleParams p;
     const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
     const auto plan = plan::build_plan(human(), s, 0, focus, p);
-    auto& r = renderer();
-    render::FrameStats stats = r.draw(plan, p);  // uploads this scope once
+    auto& r = gl().renderer;
+    render::FrameStats stats = gl().draw(plan, p);  // uploads this scope once
     r.read_image();
     for (auto _ : st) {
-        stats = r.draw(plan, p);
+        stats = gl().draw(plan, p);
         benchmark::DoNotOptimize(r.read_image().rgba.data());  // read-back waits for the frame
     }
     st.counters["spheres"] = static_cast<double>(stats.spheres);
@@ -59,13 +69,13 @@ BENCHMARK(BM_Frame)->Arg(0)->Arg(100)->Arg(200)->Arg(300)->Arg(400)->Arg(500)->A
 void BM_TourFrames(benchmark::State& st) {
     scale::ScaleParams p;
     const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
-    auto& r = renderer();
+    auto& r = gl().renderer;
     const int frames = 70;
     const double to = static_cast<double>(st.range(0));
-    for (int f = 0; f < frames; ++f) r.draw(plan::build_plan(human(), to * f / (frames - 1), 0, focus, p), p);  // warm uploads
+    for (int f = 0; f < frames; ++f) gl().draw(plan::build_plan(human(), to * f / (frames - 1), 0, focus, p), p);  // warm uploads
     for (auto _ : st) {
         for (int f = 0; f < frames; ++f) {
-            r.draw(plan::build_plan(human(), to * f / (frames - 1), 0, focus, p), p);
+            gl().draw(plan::build_plan(human(), to * f / (frames - 1), 0, focus, p), p);
             benchmark::DoNotOptimize(r.read_image().rgba.data());
         }
     }

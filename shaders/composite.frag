@@ -1,7 +1,6 @@
-#version 330 core
 // Shades one layer and blends it over what is drawn: 3D (diffuse light and
-// SSAO) mixed with flat by the flattening, the mask that keeps the layer
-// inside its parents' screen area in the layer below, and the outline.
+// SSAO) mixed with flat by the flattening, and the mask that keeps the layer
+// inside its parents' screen area in the layer below.
 in vec2 v_uv;
 uniform sampler2D u_albedo;
 uniform sampler2D u_normal;
@@ -10,28 +9,15 @@ uniform usampler2D u_ids;
 uniform usampler2D u_mask_ids;   // ids of the mask layer
 uniform bool u_use_ao;
 uniform bool u_masked;
-uniform bool u_outline;
 uniform float u_flatten;
 uniform float u_opacity;
 uniform float u_ao_strength;
-uniform vec3 u_outline_colour;
 out vec4 o_colour;
 
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     vec4 alb = texelFetch(u_albedo, px, 0);
     bool covered = alb.a > 0.0;
-    if (u_outline) {
-        // One outline around the whole shape: covered pixels near uncovered ones.
-        ivec2 size = textureSize(u_albedo, 0);
-        bool edge = false;
-        for (int dy = -1; dy <= 1 && !edge; ++dy)
-            for (int dx = -1; dx <= 1; ++dx) {
-                ivec2 q = clamp(px + ivec2(dx, dy), ivec2(0), size - 1);
-                if ((texelFetch(u_albedo, q, 0).a > 0.0) != covered) { edge = true; break; }
-            }
-        if (edge) { o_colour = vec4(u_outline_colour, u_opacity); return; }
-    }
     if (!covered) discard;
     if (u_masked) {
         uvec2 ids = texelFetch(u_ids, px, 0).xy;

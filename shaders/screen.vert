@@ -1,4 +1,3 @@
-#version 330 core
 // A full-screen triangle for the screen-space passes.
 out vec2 v_uv;
 void main() {

@@ -1,4 +1,3 @@
-#version 330 core
 // Ray-casts the sphere of the impostor; writes its depth, its view-space
 // normal and depth, its colour, and the ids that masks and picking read.
 in vec3 v_centre;

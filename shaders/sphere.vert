@@ -1,4 +1,3 @@
-#version 330 core
 // Sphere impostors: one camera-facing quad per instance, large enough to
 // hold the sphere's silhouette; the fragment shader ray-casts the sphere.
 // Positions are relative to the camera (u_origin) so that precision holds
@@ -10,16 +9,17 @@ uniform mat4 u_view;        // rotation only: camera-relative
 uniform mat4 u_proj;
 uniform vec3 u_origin;      // camera position, nm
 uniform float u_near, u_far;
-uniform uint u_base;        // global index of instance 0 of this draw
+uniform uint u_index;       // block index of instance 0 of this draw
+uniform uint u_id_offset;   // id = index + u_id_offset (the frame's id space)
 uniform bool u_mask_parent; // mask id: the parent (else the element itself)
 uniform int u_colouring;    // 0 single, 1 chromosome (2, 3: template layers only)
 uniform int u_colouring_to;
 uniform float u_colour_mix;
 uniform vec3 u_single;
-uniform vec3 u_palette[48];
-uniform uvec2 u_highlight;  // [begin, end) of global indices drawn lighter
+uniform sampler2D u_palette; // one texel per palette entry (the chromosome)
+uniform uvec2 u_highlight;  // [begin, end) of ids drawn lighter
 uniform float u_highlight_amount;
-uniform uvec2 u_scope;      // [begin, end) of the layer's scope (for the end fade)
+uniform uvec2 u_scope;      // [begin, end) of block indices of the scope (for the end fade)
 uniform float u_fade;       // elements over which each end fades (0: none)
 
 #include "impostor.glsl"
@@ -31,12 +31,13 @@ flat out vec4 v_colour;
 flat out uvec2 v_ids;
 
 vec3 colour_for(int mode, uint chrom) {
-    if (mode == 1) return u_palette[chrom % 48u];
+    if (mode == 1) return texelFetch(u_palette, ivec2(int(chrom % uint(textureSize(u_palette, 0).x)), 0), 0).rgb;
     return u_single;
 }
 
 void main() {
-    uint id = u_base + uint(gl_InstanceID);
+    uint index = u_index + uint(gl_InstanceID);
+    uint id = index + u_id_offset;
     vec3 c = (u_view * vec4(a_sphere.xyz - u_origin, 1.0)).xyz;
     float r = a_sphere.w;
     v_centre = c;
@@ -45,7 +46,7 @@ void main() {
     if (id >= u_highlight.x && id < u_highlight.y) col = mix(col, vec3(1.0), u_highlight_amount);
     float alpha = 1.0;
     if (u_fade > 0.0) {
-        float from_start = float(id - u_scope.x), to_end = float(u_scope.y - 1u - id);
+        float from_start = float(index - u_scope.x), to_end = float(u_scope.y - 1u - index);
         alpha = smoothstep(0.0, u_fade, from_start) * smoothstep(0.0, u_fade, to_end);
     }
     v_colour = vec4(col, alpha);

@@ -1,4 +1,3 @@
-#version 330 core
 // Screen-space ambient occlusion from the layer's normals and linear depth:
 // hemisphere samples around each pixel's surface point, a per-pixel rotation
 // from a hash (no noise texture), range-checked so that distant depth gaps

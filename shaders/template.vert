@@ -1,4 +1,3 @@
-#version 330 core
 // Two-level instancing: one instance per nucleosome (its position and
 // orientation), and per instance every sphere of the nucleosome template
 // (nucleotides or atoms), fetched from a texture by gl_VertexID; six
@@ -9,7 +8,7 @@ layout(location = 2) in vec3 a_rot1;
 layout(location = 3) in vec3 a_rot2;
 layout(location = 4) in uvec2 a_ids;     // nucleosome index, chromosome index
 
-uniform sampler2D u_template;  // row 0: xyz (nm, template frame), radius; row 1: element, nucleotide, base
+uniform sampler2D u_template;  // row 0: xyz (nm, template frame), radius; row 1: element colour, nucleotide, base
 uniform sampler2D u_bases;     // base code / 255 per (nucleotide, nucleosome of the scope): reference or template
 uniform mat4 u_view;
 uniform mat4 u_proj;
@@ -22,7 +21,9 @@ uniform int u_colouring;      // 0 single, 1 chromosome, 2 nucleotide, 3 element
 uniform int u_colouring_to;
 uniform float u_colour_mix;
 uniform vec3 u_single;
-uniform vec3 u_palette[48];
+uniform sampler2D u_palette;     // one texel per palette entry (the chromosome)
+uniform vec3 u_base_colours[6];  // A, C, G, T, N, histone protein
+uniform vec3 u_element_colours[6];  // C, N, O, P, S, other
 uniform uvec2 u_scope;        // nucleosome range of the layer (end fade, local ids)
 uniform float u_fade;         // nucleosomes over which each end fades
 uniform float u_radius_scale;
@@ -35,26 +36,10 @@ out float v_radius;
 flat out vec4 v_colour;
 flat out uvec2 v_ids;
 
-vec3 base_colour(int b) {
-    if (b == 0) return vec3(0.36, 0.72, 0.36);  // A
-    if (b == 1) return vec3(0.33, 0.52, 0.85);  // C
-    if (b == 2) return vec3(0.95, 0.70, 0.25);  // G
-    if (b == 3) return vec3(0.86, 0.33, 0.30);  // T
-    if (b == 4) return vec3(0.62, 0.62, 0.62);  // N: not in the reference
-    return vec3(0.72, 0.68, 0.80);              // histone protein
-}
-vec3 element_colour(int z) {
-    if (z == 6) return vec3(0.56, 0.56, 0.56);   // C
-    if (z == 7) return vec3(0.19, 0.31, 0.97);   // N
-    if (z == 8) return vec3(1.00, 0.05, 0.05);   // O
-    if (z == 15) return vec3(1.00, 0.50, 0.00);  // P
-    if (z == 16) return vec3(1.00, 0.78, 0.19);  // S
-    return vec3(0.9, 0.4, 0.7);
-}
 vec3 colour_for(int mode, uint chrom, int element, int base) {
-    if (mode == 1) return u_palette[chrom % 48u];
-    if (mode == 2) return base_colour(base);
-    if (mode == 3) return element_colour(element);
+    if (mode == 1) return texelFetch(u_palette, ivec2(int(chrom % uint(textureSize(u_palette, 0).x)), 0), 0).rgb;
+    if (mode == 2) return u_base_colours[clamp(base, 0, 5)];
+    if (mode == 3) return u_element_colours[clamp(element, 0, 5)];
     return u_single;
 }
 

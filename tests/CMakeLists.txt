@@ -27,11 +27,11 @@ add_test(NAME layering.core_has_no_gl
 # GL tests: headless renders compared with goldens (label "gl").
 if(ST_RENDER)
   add_executable(st_gl_tests render/golden_test.cpp)
-  target_link_libraries(st_gl_tests PRIVATE st_render st_core st_warnings_base GTest::gtest_main PkgConfig::EPOXY)
+  target_link_libraries(st_gl_tests PRIVATE st_render st_frame st_molecule st_core st_warnings_base GTest::gtest_main PkgConfig::EPOXY)
   target_compile_definitions(st_gl_tests PRIVATE
     ST_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
     ST_GOLDEN_OUT_DEFAULT="${CMAKE_BINARY_DIR}/golden-out")
-  gtest_discover_tests(st_gl_tests TEST_PREFIX "gl." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl TIMEOUT 600)
+  gtest_discover_tests(st_gl_tests TEST_PREFIX "gl." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl TIMEOUT 600 ENVIRONMENT LP_NUM_THREADS=2)
 endif()
 if(ST_RENDER)
   add_test(NAME gl.cli_render

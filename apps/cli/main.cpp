@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     st::cli::add_info(app, action);
     st::cli::add_convert(app, action);
     st::cli::add_plan(app, action);
+    st::cli::add_frame(app, action);
     st::cli::add_render(app, action);
     st::cli::add_tour(app, action);
     try {

@@ -18,7 +18,9 @@
 #include "core/synth/generator.hpp"
 #include "builtin.hpp"
 #include "progress.hpp"
+#include "core/frame/frame_json.hpp"
 #include "render/renderer.hpp"
+#include "scene.hpp"
 
 namespace st::cli {
 namespace {
@@ -97,28 +99,6 @@ plan::Focus focus_for(const Genome& g, const ViewOpts& v) {
     }
 }
 
-// What render and tour draw with: the renderer, and the template (the
-// user's file or 1AOI) and reference sequence it was given.
-struct Scene {
-    molecule::NucleosomeTemplate own_template;
-    std::unique_ptr<io::Fasta> fasta;
-    render::Renderer renderer;
-
-    Scene(const Genome& g, const ViewOpts& v, int w, int h) : renderer(w, h) {
-        renderer.set_genome(&g);
-        const molecule::NucleosomeTemplate* t = &molecule::builtin_template();
-        if (!v.template_file.empty()) {
-            own_template = molecule::load_template(v.template_file);
-            spdlog::info("template {}: {} nucleotides, {} DNA atoms, {} protein atoms", v.template_file,
-                         own_template.nucleotides.size(), own_template.dna_atoms.size(), own_template.protein_atoms.size());
-            t = &own_template;
-        }
-        renderer.set_template(t);
-        if (!v.fasta_file.empty()) fasta = std::make_unique<io::Fasta>(v.fasta_file);
-        renderer.set_sequence(fasta.get());
-    }
-};
-
 void check_params(const scale::ScaleParams& p) {
     if (auto err = scale::check(p); !err.empty()) throw CLI::ValidationError("parameters", err);
 }
@@ -177,11 +157,10 @@ void add_render(CLI::App& app, Action& action) {
         action = [v, s, w, h, out] {
             const Genome g = load_source(v->source);
             const auto p = plan::build_plan(g, s, v->offset, focus_for(g, *v), v->params);
-            Scene scene(g, *v, w, h);
-            render::Renderer& r = scene.renderer;
-            const auto stats = r.draw(p, v->params);
-            for (const auto& sk : stats.skipped) spdlog::warn("not drawn: {}", sk);
-            const auto img = r.read_image();
+            Scene scene(g, v->template_file, v->fasta_file, w, h);
+            const auto stats = scene.draw(p, v->params);
+            for (const auto& n : scene.last_frame().notes) spdlog::warn("{}", n);
+            const auto img = scene.renderer().read_image();
             io::write_png(*out, img.width, img.height, img.rgba);
             spdlog::info("wrote {} ({}x{}, scale {:.2f} = {}, {} spheres)", *out, w, h, p.scale, scale::info(p.level).name,
                          stats.spheres);
@@ -216,8 +195,8 @@ void add_tour(CLI::App& app, Action& action) {
         action = [=] {
             const Genome g = load_source(v->source);
             const plan::Focus focus = focus_for(g, *v);
-            Scene scene(g, *v, w, h);
-            render::Renderer& r = scene.renderer;
+            Scene scene(g, v->template_file, v->fasta_file, w, h);
+            render::Renderer& r = scene.renderer();
             const int frames = std::max(1, static_cast<int>(std::lround(*seconds * *fps)));
             FILE* pipe = nullptr;
             std::string tmp;
@@ -241,7 +220,7 @@ void add_tour(CLI::App& app, Action& action) {
                 const double u = frames > 1 ? static_cast<double>(f) / (frames - 1) : 0.0;
                 const double e = u * u * (3 - 2 * u);
                 const auto p = plan::build_plan(g, s0 + (s1 - s0) * e, v->offset, focus, v->params);
-                r.draw(p, v->params);
+                scene.draw(p, v->params);
                 const auto img = r.read_image();
                 if (pipe) {
                     if (std::fwrite(img.rgba.data(), 1, img.rgba.size(), pipe) != img.rgba.size()) {
@@ -263,6 +242,53 @@ void add_tour(CLI::App& app, Action& action) {
                 std::filesystem::rename(tmp, *out);
             }
             spdlog::info("wrote {} ({} frames, {}x{} at {} fps, scale {:.2f} to {:.2f})", *out, frames, w, h, *fps, s0, s1);
+            return 0;
+        };
+    });
+}
+
+void add_frame(CLI::App& app, Action& action) {
+    auto* c = app.add_subcommand("frame", "print the frame of one point of the journey: what the renderer is given (no GL)");
+    auto v = std::make_shared<ViewOpts>();
+    auto scale_text = std::make_shared<std::string>("nucleus");
+    auto size = std::make_shared<std::string>("1280x720");
+    auto json = std::make_shared<bool>(false);
+    add_view_options(c, *v);
+    c->add_option("--scale", *scale_text, "scale: 0..7 or a level name")->capture_default_str();
+    c->add_option("--size", *size, "viewport WIDTHxHEIGHT")->capture_default_str();
+    c->add_flag("--json", *json, "print JSON (the default is a short summary)");
+    c->callback([&action, v, scale_text, size, json] {
+        check_params(v->params);
+        const double s = parse_scale(*scale_text);
+        int w = 0, h = 0;
+        parse_size(*size, w, h);
+        action = [v, s, w, h, json] {
+            const Genome g = load_source(v->source);
+            const auto p = plan::build_plan(g, s, v->offset, focus_for(g, *v), v->params);
+            molecule::NucleosomeTemplate own;
+            frame::Assets assets;
+            assets.nucleosome_template = &molecule::builtin_template();
+            if (!v->template_file.empty()) {
+                own = molecule::load_template(v->template_file);
+                assets.nucleosome_template = &own;
+            }
+            frame::FrameCache cache;
+            const frame::Frame f = frame::build_frame(g, p, v->params, assets, {w, h}, cache);
+            if (*json) {
+                std::cout << frame::to_json(f, g) << "\n";
+                return 0;
+            }
+            std::cout << fmt::format("scale {:.3f}: {}, {}x{}, {} instances in {} layers\n", p.scale, scale::info(p.level).name, w, h,
+                                     f.instances(), f.layers.size());
+            for (const auto& l : f.layers) {
+                size_t runs = 0, nucs = 0;
+                for (const auto& d : l.spheres) runs += d.runs.size();
+                for (const auto& d : l.templates) nucs += d.visible.size();
+                std::cout << fmt::format("  layer {:<18} {:>10} instances, {} runs, {} nucleosomes, opacity {:.2f}, masked by {}, AO 1/{}\n",
+                                         scale::info(l.semantic).name, l.instances(), runs, nucs, l.opacity, l.masked_by,
+                                         l.ao.divisor);
+            }
+            for (const auto& n : f.notes) std::cout << "  note: " << n << "\n";
             return 0;
         };
     });

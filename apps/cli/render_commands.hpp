@@ -1,4 +1,4 @@
-// plan, render and tour: the scale model and the headless renderer from the
+// plan, frame, render and tour: the scale model and the headless renderer from the
 // command line.
 #pragma once
 
@@ -8,4 +8,5 @@ namespace st::cli {
 void add_plan(CLI::App& app, Action& action);
 void add_render(CLI::App& app, Action& action);
 void add_tour(CLI::App& app, Action& action);
+void add_frame(CLI::App& app, Action& action);
 }  // namespace st::cli

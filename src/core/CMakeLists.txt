@@ -42,3 +42,14 @@ target_link_libraries(st_core PUBLIC fmt::fmt Threads::Threads PRIVATE st_warnin
 add_library(st_molecule STATIC molecule/template.cpp)
 target_include_directories(st_molecule PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(st_molecule PUBLIC st_core PRIVATE st_warnings)
+
+# st_frame: the frame layer (render plan + genome + viewport -> Frame), GL-free.
+add_library(st_frame STATIC
+  frame/build_frame.cpp
+  frame/cache.cpp
+  frame/colours.cpp
+  frame/culler.cpp
+  frame/frame_json.cpp
+  frame/pick.cpp)
+target_include_directories(st_frame PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(st_frame PUBLIC st_core PRIVATE st_molecule st_warnings glm::glm nlohmann_json::nlohmann_json)

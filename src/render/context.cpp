@@ -16,7 +16,7 @@ static std::runtime_error egl_error(const char* what) {
     return std::runtime_error(fmt::format("EGL: {} failed (0x{:x})", what, eglGetError()));
 }
 
-HeadlessContext::HeadlessContext() : impl_(std::make_unique<Impl>()) {
+HeadlessContext::HeadlessContext(GlApi api) : impl_(std::make_unique<Impl>()), api_(api) {
     // Surfaceless first (Mesa), then the first EGL device, then the default display.
     if (epoxy_has_egl_extension(EGL_NO_DISPLAY, "EGL_MESA_platform_surfaceless"))
         impl_->display = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
@@ -30,15 +30,17 @@ HeadlessContext::HeadlessContext() : impl_(std::make_unique<Impl>()) {
     if (impl_->display == EGL_NO_DISPLAY) throw egl_error("no display");
     EGLint major = 0, minor = 0;
     if (!eglInitialize(impl_->display, &major, &minor)) throw egl_error("eglInitialize");
-    if (!eglBindAPI(EGL_OPENGL_API)) throw egl_error("eglBindAPI(OpenGL)");
-    const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    const bool es = api == GlApi::Gles30;
+    if (!eglBindAPI(es ? EGL_OPENGL_ES_API : EGL_OPENGL_API)) throw egl_error(es ? "eglBindAPI(OpenGL ES)" : "eglBindAPI(OpenGL)");
+    const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, es ? EGL_OPENGL_ES3_BIT : EGL_OPENGL_BIT, EGL_NONE};
     EGLConfig config = nullptr;
     EGLint nconf = 0;
     if (!eglChooseConfig(impl_->display, config_attribs, &config, 1, &nconf) || nconf < 1) config = nullptr;
-    const EGLint ctx_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                  EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-    impl_->context = eglCreateContext(impl_->display, config, EGL_NO_CONTEXT, ctx_attribs);
-    if (impl_->context == EGL_NO_CONTEXT) throw egl_error("eglCreateContext(OpenGL 3.3 core)");
+    const EGLint gl_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+                                 EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    const EGLint es_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0, EGL_NONE};
+    impl_->context = eglCreateContext(impl_->display, config, EGL_NO_CONTEXT, es ? es_attribs : gl_attribs);
+    if (impl_->context == EGL_NO_CONTEXT) throw egl_error(es ? "eglCreateContext(OpenGL ES 3.0)" : "eglCreateContext(OpenGL 3.3 core)");
     if (!eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, impl_->context))
         throw egl_error("eglMakeCurrent (surfaceless)");
 }
@@ -49,11 +51,6 @@ HeadlessContext::~HeadlessContext() {
         if (impl_->context != EGL_NO_CONTEXT) eglDestroyContext(impl_->display, impl_->context);
         eglTerminate(impl_->display);
     }
-}
-
-std::string HeadlessContext::description() const {
-    return fmt::format("{} / {}", reinterpret_cast<const char*>(glGetString(GL_VERSION)),
-                       reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
 }
 
 }  // namespace st::render

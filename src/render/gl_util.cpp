@@ -58,8 +58,15 @@ static std::string info_log(GLuint object, GetIv get_iv, GetLog get_log) {
     return log.data();
 }
 
-static GLuint compile(GLenum type, const std::string& name) {
-    const std::string& src = shader_source(name);
+std::string shader_prologue(GlApi api) {
+    if (api == GlApi::Gles30)
+        return "#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp sampler2D;\n"
+               "precision highp usampler2D;\n";
+    return "#version 330 core\n";
+}
+
+static GLuint compile(GlApi api, GLenum type, const std::string& name) {
+    const std::string src = shader_prologue(api) + shader_source(name);
     const GLuint s = glCreateShader(type);
     const char* p = src.c_str();
     glShaderSource(s, 1, &p, nullptr);
@@ -74,9 +81,9 @@ static GLuint compile(GLenum type, const std::string& name) {
     return s;
 }
 
-GLuint make_program(const std::string& vertex_file, const std::string& fragment_file) {
-    const GLuint v = compile(GL_VERTEX_SHADER, vertex_file);
-    const GLuint f = compile(GL_FRAGMENT_SHADER, fragment_file);
+static GLuint link(GlApi api, const std::string& vertex_file, const std::string& fragment_file) {
+    const GLuint v = compile(api, GL_VERTEX_SHADER, vertex_file);
+    const GLuint f = compile(api, GL_FRAGMENT_SHADER, fragment_file);
     const GLuint p = glCreateProgram();
     glAttachShader(p, v);
     glAttachShader(p, f);
@@ -90,8 +97,12 @@ GLuint make_program(const std::string& vertex_file, const std::string& fragment_
         glDeleteProgram(p);
         throw GlError(fmt::format("linking {} + {}: {}", vertex_file, fragment_file, log));
     }
-    check_gl("make_program");
+    check_gl("link program");
     return p;
 }
+
+Program::Program(GlApi api, const std::string& vertex_file, const std::string& fragment_file)
+    : id_(link(api, vertex_file, fragment_file)) {}
+Program::~Program() { glDeleteProgram(id_); }
 
 }  // namespace st::render

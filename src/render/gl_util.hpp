@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "render/gl_context.hpp"
+
 namespace st::render {
 
 class GlError : public std::runtime_error {
@@ -16,9 +18,26 @@ public:
 // Throws GlError naming `where` if any GL error is pending.
 void check_gl(const char* where);
 
-// Compiles and links a program from two embedded shader files (by name in
-// shaders/); compile and link logs go into the exception.
-GLuint make_program(const std::string& vertex_file, const std::string& fragment_file);
+// The first lines of every shader, injected at compile time so that the
+// same files serve desktop GL 3.3 and GLES 3.0 / WebGL 2.
+std::string shader_prologue(GlApi api);
+
+// One linked GL program from two embedded shader files (by name in
+// shaders/); compile and link logs go into the exception. Passes look up
+// their uniform locations once, after construction.
+class Program {
+public:
+    Program(GlApi api, const std::string& vertex_file, const std::string& fragment_file);
+    ~Program();
+    Program(const Program&) = delete;
+    Program& operator=(const Program&) = delete;
+    GLuint id() const { return id_; }
+    void use() const { glUseProgram(id_); }
+    GLint uniform(const char* name) const { return glGetUniformLocation(id_, name); }
+
+private:
+    GLuint id_ = 0;
+};
 
 // The text of an embedded shader file ("sphere.vert").
 const std::string& shader_source(const std::string& name);

@@ -1,8 +1,8 @@
-// The renderer draws render plans, nothing else: it uploads the genome's
-// level arrays as instance buffers (once per level and scope, reused every
-// frame) and runs, per layer, the sphere-impostor pass, SSAO and the
-// composite that does flattening, masks, fades and the outline.
-// This header includes no GL, so apps can use it without GL headers.
+// The renderer draws frames, nothing else (src/core/frame decides what a
+// frame shows). Per layer: the sphere and template passes into the layer's
+// G-buffer, SSAO, the composite over the frame, the outline. The context
+// is passed in: a headless EGL context or a window's. This header includes
+// no GL, so apps can use it without GL headers.
 #pragma once
 
 #include <cstdint>
@@ -10,16 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "core/model/genome.hpp"
-#include "core/plan/plan.hpp"
-#include "core/scale/params.hpp"
-
-namespace st::molecule {
-struct NucleosomeTemplate;
-}
-namespace st::io {
-class Fasta;
-}
+#include "core/frame/frame.hpp"
+#include "core/frame/pick.hpp"
+#include "render/gl_context.hpp"
 
 namespace st::render {
 
@@ -29,37 +22,36 @@ struct Image {
 };
 
 struct FrameStats {
-    uint64_t spheres = 0;   // instances submitted after culling
+    uint64_t spheres = 0;  // instances submitted
     int layers = 0;
-    int draws = 0;          // instanced draw calls
-    std::vector<std::string> skipped;  // layers not drawn, and why
+    int draws = 0;         // instanced draw calls
+    double pass_ms[5] = {};  // spheres, SSAO, composite, outline, other (only with profiling on)
+};
+
+struct GpuStats {
+    size_t bytes = 0;   // instance buffers and tables held on the GPU
+    size_t entries = 0;
 };
 
 class Renderer {
 public:
-    // Creates its own headless context when `headless` (the CLI, tests);
-    // otherwise uses the caller's current context (a viewer).
-    Renderer(int width, int height, bool headless = true);
+    // Draws with `context` (current on this thread, outliving the renderer).
+    Renderer(const GlContext& context, frame::Viewport viewport);
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    void set_genome(const Genome* g);  // the genome stays owned by the caller
-    // The nucleosome template drawn at the nucleotide and atom levels (caller-owned;
-    // null: those layers are skipped and reported in FrameStats::skipped).
-    void set_template(const molecule::NucleosomeTemplate* t);
-    // Nucleotide letters from a reference (caller-owned); null: the template's own sequence.
-    void set_sequence(const io::Fasta* fasta);
-    // Draws one frame into the renderer's framebuffer; throws GlError on any GL error.
-    FrameStats draw(const plan::RenderPlan& plan, const scale::ScaleParams& params);
+    // A new viewport size: the render targets are made anew.
+    void resize(frame::Viewport viewport);
+    // Draws one frame (whose viewport must be the renderer's); throws GlError on any GL error.
+    FrameStats draw(const frame::Frame& f);
     Image read_image();
-    // Element under a pixel in the last frame's finest drawn layer (level, index), or none.
-    struct Pick {
-        bool hit = false;
-        LevelId level = LevelId::Chromosome;
-        uint32_t index = 0;
-    };
-    Pick pick(int x, int y);
+    // The ids each layer of the last frame wrote at a pixel (top row first),
+    // for frame::resolve_pick.
+    frame::PixelIds pixel_ids(int x, int y);
+    // Times each pass with glFinish (for tuning, not for benchmarks).
+    void set_profiling(bool on);
+    GpuStats gpu_stats() const;
     std::string gl_description() const;
     int width() const;
     int height() const;
@@ -68,10 +60,5 @@ private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
-
-// Colours, shared with the legend and tests: one per chromosome name (the
-// copies share it), and the nucleus colour.
-std::array<float, 3> chromosome_colour(const std::string& name, uint16_t copy_index);
-std::array<float, 3> nucleus_colour();
 
 }  // namespace st::render

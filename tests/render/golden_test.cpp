@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <gtest/gtest.h>
 
+#include "core/frame/build_frame.hpp"
+#include "core/frame/pick.hpp"
 #include "core/io/error.hpp"
 #include "core/io/png.hpp"
 #include "core/molecule/template.hpp"
@@ -29,20 +31,29 @@ const Genome& human() {
     return g;
 }
 
-render::Renderer& renderer() {
-    static render::Renderer r(kW, kH);
-    static bool init = [] {
-        r.set_genome(&human());
-        r.set_template(&molecule::builtin_template());
-        return true;
-    }();
-    (void)init;
-    return r;
+// One context, renderer and frame cache for every test (LP_NUM_THREADS comes from ctest).
+struct Gl {
+    render::HeadlessContext context;
+    render::Renderer renderer{context, {kW, kH}};
+    frame::FrameCache cache;
+    frame::Assets assets{&molecule::builtin_template(), nullptr};
+    frame::Frame last;
+};
+Gl& gl() {
+    static Gl g;
+    return g;
 }
+render::Renderer& renderer() { return gl().renderer; }
+
+render::FrameStats draw(const plan::RenderPlan& plan, const scale::ScaleParams& p) {
+    gl().last = frame::build_frame(human(), plan, p, gl().assets, {renderer().width(), renderer().height()}, gl().cache);
+    return renderer().draw(gl().last);
+}
+frame::PickResult pick(int x, int y) { return frame::resolve_pick(human(), gl().last, renderer().pixel_ids(x, y)); }
 
 render::Image render_at(double s, double offset = 0, const scale::ScaleParams& p = {}) {
     const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
-    renderer().draw(plan::build_plan(human(), s, offset, focus, p), p);
+    draw(plan::build_plan(human(), s, offset, focus, p), p);
     return renderer().read_image();
 }
 
@@ -134,11 +145,11 @@ TEST(GlRender, NucleusIsOneShapeOnWhite) {
     const uint8_t* c = px(kW / 2, kH / 2);
     EXPECT_LT(c[0], 250);
     EXPECT_GT(c[2], c[1]);  // the lilac nucleus colour
-    const auto hit = renderer().pick(kW / 2, kH / 2);
-    ASSERT_TRUE(hit.hit);
+    const auto hit = pick(kW / 2, kH / 2);
+    ASSERT_TRUE(hit.hit());
     EXPECT_EQ(hit.level, LevelId::Chromosome);
-    EXPECT_LT(hit.index, human().chromosomes.size());
-    EXPECT_FALSE(renderer().pick(0, 0).hit);
+    EXPECT_LT(hit.element, human().chromosomes.size());
+    EXPECT_FALSE(pick(0, 0).hit());
 }
 
 TEST(GlRender, EmbeddingKeepsDetailInsideItsParents) {
@@ -159,7 +170,7 @@ TEST(GlRender, CostFollowsTheScreenNotTheGenome) {
     // At the fibers level only the focus chromosome's visible nucleosomes are drawn.
     scale::ScaleParams p;
     const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
-    const auto stats = renderer().draw(plan::build_plan(human(), 3.0, 0, focus, p), p);
+    const auto stats = draw(plan::build_plan(human(), 3.0, 0, focus, p), p);
     const uint64_t chr7 = descendants(human(), LevelId::Chromosome, focus.chromosome, LevelId::Nucleosome).size();
     EXPECT_GT(stats.spheres, 0u);
     EXPECT_LT(stats.spheres, chr7 / 4);
@@ -170,12 +181,12 @@ TEST(GlRender, AtomsLevelDrawsOnlyTheNucleosomesInView) {
     scale::ScaleParams p;
     const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
     const auto& t = molecule::builtin_template();
-    const auto stats = renderer().draw(plan::build_plan(human(), 7.0, 0, focus, p), p);
+    const auto stats = draw(plan::build_plan(human(), 7.0, 0, focus, p), p);
     const uint64_t per = t.dna_atoms.size() + t.protein_atoms.size();
     EXPECT_GT(stats.spheres, 0u);
     EXPECT_EQ(stats.spheres % per, 0u);
     EXPECT_LT(stats.spheres / per, 50u);  // of the 500 nucleosomes of the strand
-    EXPECT_TRUE(stats.skipped.empty());
+    EXPECT_EQ(stats.layers, 1);
 }
 
 TEST(GlErrors, AreReportedByThePassThatCausedThem) {
@@ -183,6 +194,6 @@ TEST(GlErrors, AreReportedByThePassThatCausedThem) {
     glEnable(0x7FFF);  // not a capability
     EXPECT_THROW(render::check_gl("test"), render::GlError);
     EXPECT_NO_THROW(render::check_gl("after"));  // the error was consumed
-    EXPECT_THROW(render::Renderer(0, 10), std::invalid_argument);
+    EXPECT_THROW(render::Renderer(gl().context, {0, 10}), std::invalid_argument);
     EXPECT_THROW(render::shader_source("missing.frag"), render::GlError);
 }

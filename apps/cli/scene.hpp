@@ -1,0 +1,46 @@
+// What render and tour draw with: a headless context, the renderer, the
+// frame cache, and the assets (the user's template or 1AOI, the reference
+// sequence). One frame = build_frame (core) + Renderer::draw.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "core/frame/build_frame.hpp"
+#include "core/molecule/template.hpp"
+#include "core/plan/plan.hpp"
+#include "render/context.hpp"
+#include "render/renderer.hpp"
+
+namespace st::io {
+class Fasta;
+}
+
+namespace st::cli {
+
+class Scene {
+public:
+    Scene(const Genome& g, const std::string& template_file, const std::string& fasta_file, int w, int h);
+    ~Scene();
+    // Builds the frame of a plan and draws it; the frame is kept for picking.
+    render::FrameStats draw(const plan::RenderPlan& p, const scale::ScaleParams& params);
+    render::Renderer& renderer() { return renderer_; }
+    const frame::Frame& last_frame() const { return frame_; }
+
+private:
+    const Genome& genome_;
+    molecule::NucleosomeTemplate own_template_;
+    std::unique_ptr<io::Fasta> fasta_;
+    std::unique_ptr<frame::SequenceSource> sequence_;
+    render::HeadlessContext context_;
+    render::Renderer renderer_;
+    frame::FrameCache cache_;
+    frame::Assets assets_;
+    frame::Frame frame_;
+};
+
+// llvmpipe is fastest with one thread per core on these machines; set
+// before the first context unless the user chose.
+void prefer_llvmpipe_threads();
+
+}  // namespace st::cli

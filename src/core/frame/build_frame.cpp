@@ -1,0 +1,317 @@
+// build_frame: what each layer of a plan draws in a viewport. Sphere layers
+// become culled runs of cached instance blocks; template layers become the
+// visible nucleosomes of the focus strand with its cached molecular data.
+#include "core/frame/build_frame.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fmt/format.h>
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/frame/colours.hpp"
+#include "core/frame/culler.hpp"
+#include "core/molecule/template.hpp"
+
+namespace st::frame {
+namespace {
+
+// Elements of at least this radius on screen (px) take the quarter-resolution
+// AO target: their occlusion is smooth, and it costs a quarter.
+constexpr double kQuarterAoElementPx = 16;
+// The histones join the atoms halfway through the colour change to element colours.
+constexpr float kHistonesFromColourMix = 0.5f;
+
+uint64_t bits(float f) {
+    uint32_t u = 0;
+    std::memcpy(&u, &f, 4);
+    return u;
+}
+
+// Identity of a genome's content for cache keys (a new genome at the same
+// address must not hit the old genome's entries).
+uint64_t genome_key(const Genome& g) {
+    uint64_t k = cache_key({reinterpret_cast<uintptr_t>(&g), g.chromosomes.size(), static_cast<uint64_t>(g.level_count)});
+    for (int l = 0; l < g.level_count; ++l) {
+        const Level& lv = g.levels[l];
+        const Vec3 a = lv.pos.empty() ? Vec3{} : lv.pos.front(), b = lv.pos.empty() ? Vec3{} : lv.pos.back();
+        k = cache_key({k, lv.size(), bits(a.x), bits(a.y), bits(a.z), bits(b.x), bits(b.y), bits(b.z)});
+    }
+    return k;
+}
+
+uint64_t template_key(const molecule::NucleosomeTemplate& t) {
+    const Vec3 a = t.dna_atoms.empty() ? Vec3{} : t.dna_atoms.front().pos;
+    return cache_key({reinterpret_cast<uintptr_t>(&t), t.nucleotides.size(), t.dna_atoms.size(), t.protein_atoms.size(),
+                      bits(a.x), bits(a.y), bits(a.z), bits(t.radius)});
+}
+
+InstanceBlock make_block(const Genome& g, LevelId l, Range r, uint64_t key) {
+    InstanceBlock b;
+    b.key = key;
+    b.level = l;
+    b.range = r;
+    const Level& lv = g.level(l);
+    b.items.resize(r.size());
+    for (uint32_t i = r.begin; i < r.end; ++i) {
+        const Vec3 p = lv.pos[i];
+        b.items[i - r.begin] = {p.x, p.y, p.z, lv.radius_of(i), l == LevelId::Chromosome ? i : lv.parent[i],
+                                chromosome_of(g, l, i)};
+    }
+    return b;
+}
+
+TemplateTables make_tables(const molecule::NucleosomeTemplate& t, uint64_t key) {
+    TemplateTables tt;
+    tt.key = key;
+    tt.radius = t.radius;
+    auto code = [](char b) { return static_cast<float>(molecule::base_code(b)); };
+    for (size_t i = 0; i < t.nucleotides.size(); ++i) {
+        const auto& n = t.nucleotides[i];
+        tt.nucleotides.push_back({n.pos.x, n.pos.y, n.pos.z, n.radius, 0.f, static_cast<float>(i), code(n.base), 0.f});
+        tt.nucleotide_strand.push_back(n.strand);
+        if (n.strand == 0) tt.first_strand = static_cast<uint32_t>(i + 1);
+    }
+    for (const auto& a : t.dna_atoms)
+        tt.atoms.push_back({a.pos.x, a.pos.y, a.pos.z, a.radius, static_cast<float>(element_colour_index(a.element)),
+                            static_cast<float>(a.nucleotide), code(t.nucleotides[a.nucleotide].base), static_cast<float>(a.element)});
+    tt.dna_atoms = static_cast<uint32_t>(tt.atoms.size());
+    for (const auto& a : t.protein_atoms)
+        tt.atoms.push_back({a.pos.x, a.pos.y, a.pos.z, a.radius, static_cast<float>(element_colour_index(a.element)), -1.f, 5.f,
+                            static_cast<float>(a.element)});
+    return tt;
+}
+
+// Base codes of every template nucleotide at every nucleosome of the strand:
+// the reference's (the first DNA chain reads it from the nucleosome's start,
+// the second its antiparallel complement), else the template's own.
+std::vector<uint8_t> strand_bases(const Genome& g, Range r, const TemplateTables& t, const SequenceSource* seq) {
+    const size_t n = t.nucleotides.size();
+    std::vector<uint8_t> out(r.size() * n);
+    const size_t first = t.first_strand;
+    static const uint8_t kComplement[5] = {3, 2, 1, 0, 4};
+    for (uint32_t i = r.begin; i < r.end; ++i) {
+        uint8_t* row = out.data() + static_cast<size_t>(i - r.begin) * n;
+        if (!seq) {
+            for (size_t k = 0; k < n; ++k) row[k] = static_cast<uint8_t>(t.nucleotides[k].base);
+            continue;
+        }
+        const uint32_t chrom = chromosome_of(g, LevelId::Nucleosome, i);
+        const uint32_t start = genomic_range(g, LevelId::Nucleosome, i).begin;
+        const std::string s = seq->fetch(g.chromosomes[chrom].name, start, start + static_cast<uint32_t>(first));
+        for (size_t k = 0; k < n; ++k) {
+            if (k < first) {
+                row[k] = k < s.size() ? molecule::base_code(s[k]) : 4;
+            } else {
+                const size_t partner = first - 1 - std::min(first - 1, k - first);
+                row[k] = kComplement[partner < s.size() ? molecule::base_code(s[partner]) : 4];
+            }
+        }
+    }
+    return out;
+}
+
+StrandData make_strand(const Genome& g, Range r, const molecule::NucleosomeTemplate& t, const TemplateTables& tables,
+                       const SequenceSource* seq, uint64_t key) {
+    StrandData s;
+    s.key = key;
+    s.nucleosomes = r;
+    const auto frames = molecule::nucleosome_frames(g, r);
+    s.rotations.reserve(frames.size());
+    for (const auto& f : frames) {
+        std::array<float, 9> m{};
+        std::copy(std::begin(f.m), std::end(f.m), m.begin());
+        s.rotations.push_back(m);
+    }
+    s.bases = strand_bases(g, r, tables, seq);
+    s.links.key = cache_key({key, 0x4c494e4bull});  // "LINK"
+    s.links.level = LevelId::Nucleosome;
+    for (const auto& l : molecule::linker_dna(g, r, frames, t))
+        s.links.items.push_back({l.pos.x, l.pos.y, l.pos.z, l.radius, l.nucleosome, chromosome_of(g, LevelId::Nucleosome, l.nucleosome)});
+    s.links.range = {0, static_cast<uint32_t>(s.links.items.size())};
+    return s;
+}
+
+Ao choose_ao(const plan::Layer& l, const scale::ScaleParams& p, const View& v) {
+    Ao ao;
+    ao.enabled = l.flatten < 1.0f && p.ssao_strength > 0;
+    ao.radius_nm = l.ssao_radius_nm;
+    ao.samples = static_cast<int>(p.ssao_samples);
+    ao.strength = static_cast<float>(std::min(1.0, p.ssao_strength));
+    const double view_height_nm = 2 * v.focus_distance_nm * v.tan_half_y;
+    const double element_nm = l.ssao_radius_nm / std::max(p.ssao_radius, 1e-3);
+    const double element_px = view_height_nm > 0 ? element_nm / view_height_nm * v.height : 0;
+    ao.divisor = element_px >= kQuarterAoElementPx ? 4 : 2;
+    return ao;
+}
+
+Layer base_layer(const plan::Layer& pl, const scale::ScaleParams& p, const View& v) {
+    Layer l;
+    l.semantic = pl.semantic;
+    l.level = pl.instances;
+    l.is_template = pl.needs_template;
+    l.colouring = static_cast<Colouring>(pl.colouring);
+    l.colouring_to = static_cast<Colouring>(pl.colouring_to);
+    l.colour_mix = pl.colour_mix;
+    if (!pl.highlight.empty()) l.highlight = pl.highlight.front();
+    l.highlight_amount = pl.highlight_amount;
+    l.opacity = pl.opacity;
+    l.flatten = pl.flatten;
+    l.outline = pl.outline;
+    l.ao = choose_ao(pl, p, v);
+    return l;
+}
+
+void add_sphere_layer(const Genome& g, const plan::Layer& pl, const Frustum& fr, uint64_t gk, FrameCache& cache, Layer& l,
+                      std::vector<PickEntry>& picks) {
+    for (const Range& scope : pl.ranges) {
+        if (scope.size() == 0) continue;
+        const uint64_t key = cache_key({gk, static_cast<uint64_t>(pl.instances), scope.begin, scope.end});
+        SphereDraw d;
+        d.block = cache.get<InstanceBlock>(key, [&] { return make_block(g, pl.instances, scope, key); });
+        d.runs = visible_runs(g, pl.instances, scope, fr);
+        d.id_base = scope.begin;
+        d.mask = pl.mask_by_parent ? MaskId::Parent : MaskId::Self;
+        d.fade = {scope, static_cast<float>(pl.fade_ends)};
+        PickEntry e;
+        e.kind = PickEntry::Kind::Element;
+        e.first_id = scope.begin;
+        e.count = scope.size();
+        e.level = pl.instances;
+        e.element_base = scope.begin;
+        picks.push_back(e);
+        l.spheres.push_back(std::move(d));
+    }
+}
+
+void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::ScaleParams& p, const Assets& a,
+                        const Frustum& fr, uint64_t gk, FrameCache& cache, Layer& l, std::vector<PickEntry>& picks) {
+    if (pl.ranges.empty() || pl.ranges[0].size() == 0) return;
+    const Range r = pl.ranges[0];
+    const molecule::NucleosomeTemplate& t = *a.nucleosome_template;
+    const uint64_t tk = template_key(t);
+    auto tables = cache.get<TemplateTables>(tk, [&] { return make_tables(t, tk); });
+    const uint64_t seq_key = a.sequence ? cache_key({std::hash<std::string>{}(a.sequence->id())}) : 0;
+    const uint64_t sk = cache_key({gk, tk, seq_key, r.begin, r.end});
+    auto strand = cache.get<StrandData>(sk, [&] { return make_strand(g, r, t, *tables, a.sequence, sk); });
+
+    TemplateDraw d;
+    d.tables = tables;
+    d.strand = strand;
+    d.atoms = pl.source == scale::DataSource::Atom;
+    const bool histones = p.histones > 0.5 && (pl.semantic == scale::Semantic::Atoms ||
+                                               (pl.colouring_to == scale::Colouring::Element && pl.colour_mix >= kHistonesFromColourMix));
+    d.items = d.atoms ? (histones ? static_cast<uint32_t>(tables->atoms.size()) : tables->dna_atoms)
+                      : static_cast<uint32_t>(tables->nucleotides.size());
+    d.mask = d.atoms && pl.mask_layer >= 0 ? MaskId::Nucleotide : MaskId::Nucleosome;
+    d.fade = {r, static_cast<float>(pl.fade_ends)};
+    const auto& pos = g.level(LevelId::Nucleosome).pos;
+    for (uint32_t i = r.begin; i < r.end; ++i) {
+        if (!fr.intersects(pos[i], tables->radius)) continue;
+        NucleosomeInstance n{};
+        n.pos[0] = pos[i].x, n.pos[1] = pos[i].y, n.pos[2] = pos[i].z;
+        std::copy(strand->rotations[i - r.begin].begin(), strand->rotations[i - r.begin].end(), n.rot);
+        n.nucleosome = i;
+        n.colour = chromosome_of(g, LevelId::Nucleosome, i);
+        d.visible.push_back(n);
+    }
+    PickEntry e;
+    e.kind = PickEntry::Kind::TemplateItem;
+    e.first_id = 0;
+    e.count = r.size() * d.items;
+    e.level = LevelId::Nucleosome;
+    e.nucleosomes = r;
+    e.items = d.items;
+    e.atoms = d.atoms;
+    e.tables = tables;
+    e.strand = strand;
+    picks.push_back(e);
+    const uint32_t links_first = e.count;
+    l.templates.push_back(std::move(d));
+    if (pl.links && !strand->links.items.empty()) {
+        // Linker DNA: spheres after the template's ids, masked by the nucleosome they leave.
+        SphereDraw s;
+        s.block = std::shared_ptr<const InstanceBlock>(strand, &strand->links);
+        s.runs = {strand->links.range};
+        s.id_base = links_first;
+        s.mask = MaskId::Parent;
+        PickEntry le;
+        le.kind = PickEntry::Kind::Linker;
+        le.first_id = links_first;
+        le.count = strand->links.range.size();
+        le.level = LevelId::Nucleosome;
+        le.strand = strand;
+        le.tables = tables;
+        picks.push_back(le);
+        l.spheres.push_back(std::move(s));
+    }
+}
+
+}  // namespace
+
+uint64_t Layer::instances() const {
+    uint64_t n = 0;
+    for (const auto& s : spheres)
+        for (const Range& r : s.runs) n += r.size();
+    for (const auto& t : templates) n += uint64_t{t.items} * t.visible.size();
+    return n;
+}
+
+uint64_t Frame::instances() const {
+    uint64_t n = 0;
+    for (const auto& l : layers) n += l.instances();
+    return n;
+}
+
+View make_view(const plan::Camera& cam, Viewport vp) {
+    if (vp.width < 1 || vp.height < 1) throw std::invalid_argument("viewport of zero size");
+    View v;
+    v.origin[0] = cam.eye.x, v.origin[1] = cam.eye.y, v.origin[2] = cam.eye.z;
+    const glm::dvec3 eye(cam.eye.x, cam.eye.y, cam.eye.z), target(cam.target.x, cam.target.y, cam.target.z),
+        up(cam.up.x, cam.up.y, cam.up.z);
+    const glm::mat4 view(glm::lookAt(glm::dvec3(0), target - eye, up));
+    const double aspect = static_cast<double>(vp.width) / vp.height;
+    const glm::mat4 proj = glm::perspective(glm::radians(static_cast<float>(cam.fov_deg)), static_cast<float>(aspect),
+                                            static_cast<float>(cam.near_nm), static_cast<float>(cam.far_nm));
+    std::memcpy(v.view.data(), &view[0][0], sizeof(float) * 16);
+    std::memcpy(v.proj.data(), &proj[0][0], sizeof(float) * 16);
+    v.near_nm = cam.near_nm;
+    v.far_nm = cam.far_nm;
+    v.fov_y_deg = cam.fov_deg;
+    v.tan_half_y = std::tan(glm::radians(cam.fov_deg) / 2);
+    v.tan_half_x = v.tan_half_y * aspect;
+    v.focus_distance_nm = cam.distance_nm;
+    v.width = vp.width;
+    v.height = vp.height;
+    return v;
+}
+
+Frame build_frame(const Genome& g, const plan::RenderPlan& plan, const scale::ScaleParams& params, const Assets& assets,
+                  Viewport viewport, FrameCache& cache) {
+    Frame f;
+    f.view = make_view(plan.camera, viewport);
+    f.theme = make_theme(g);
+    f.notes = plan.notes;
+    const Frustum frustum(f.view);
+    const uint64_t gk = genome_key(g);
+    std::vector<int> index_of(plan.layers.size(), -1);  // plan layer -> frame layer
+    for (size_t i = 0; i < plan.layers.size(); ++i) {
+        const plan::Layer& pl = plan.layers[i];
+        if (pl.needs_template && !assets.nucleosome_template) {
+            f.notes.push_back(fmt::format("{}: not drawn, needs the nucleosome template", scale::info(pl.semantic).name));
+            continue;
+        }
+        Layer l = base_layer(pl, params, f.view);
+        if (pl.mask_layer >= 0 && pl.mask_layer < static_cast<int>(i)) l.masked_by = index_of[static_cast<size_t>(pl.mask_layer)];
+        std::vector<PickEntry> picks;
+        if (pl.needs_template) add_template_layer(g, pl, params, assets, frustum, gk, cache, l, picks);
+        else add_sphere_layer(g, pl, frustum, gk, cache, l, picks);
+        index_of[i] = static_cast<int>(f.layers.size());
+        f.layers.push_back(std::move(l));
+        f.pick_table.push_back(std::move(picks));
+    }
+    return f;
+}
+
+}  // namespace st::frame

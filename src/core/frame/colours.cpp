@@ -1,0 +1,61 @@
+#include "core/frame/colours.hpp"
+
+#include <algorithm>
+
+namespace st::frame {
+
+Rgb chromosome_colour(const std::string& name, uint16_t copy_index) {
+    // One distinguishable, illustration-friendly colour per chromosome name
+    // (chr1..chr22, X, Y); the second copy is a little darker.
+    static constexpr uint8_t kPalette[24][3] = {
+        {230, 120, 100}, {240, 170, 80},  {230, 210, 100}, {160, 200, 90},  {90, 180, 110},  {80, 180, 170},
+        {90, 160, 220},  {110, 120, 210}, {160, 110, 200}, {210, 110, 180}, {200, 90, 110},  {180, 140, 100},
+        {120, 150, 80},  {70, 140, 140},  {100, 110, 160}, {150, 90, 140},  {230, 150, 150}, {170, 200, 170},
+        {250, 200, 150}, {140, 190, 230}, {190, 170, 230}, {210, 190, 120}, {240, 130, 60},  {120, 120, 120}};
+    constexpr float kSecondCopyDim = 0.82f;
+    std::string s = name.rfind("chr", 0) == 0 ? name.substr(3) : name;
+    size_t k = 0;
+    if (s == "X") k = 22;
+    else if (s == "Y") k = 23;
+    else if (!s.empty() && s.size() <= 2 && std::all_of(s.begin(), s.end(), ::isdigit)) k = static_cast<size_t>(std::stoi(s) + 21) % 22;
+    else for (char c : s) k = (k * 31 + static_cast<unsigned char>(c)) % 24;
+    const float dim = copy_index % 2 ? kSecondCopyDim : 1.0f;
+    return {kPalette[k][0] / 255.f * dim, kPalette[k][1] / 255.f * dim, kPalette[k][2] / 255.f * dim};
+}
+
+Rgb nucleus_colour() { return {0.78f, 0.74f, 0.86f}; }
+
+uint8_t element_colour_index(uint8_t z) {
+    switch (z) {
+        case 6: return 0;
+        case 7: return 1;
+        case 8: return 2;
+        case 15: return 3;
+        case 16: return 4;
+        default: return 5;
+    }
+}
+
+Theme make_theme(const Genome& g) {
+    Theme t;
+    t.single = nucleus_colour();
+    t.palette.reserve(g.chromosomes.size());
+    for (const auto& c : g.chromosomes) t.palette.push_back(chromosome_colour(c.name, c.copy_index));
+    if (t.palette.empty()) t.palette.push_back({0.5f, 0.5f, 0.5f});
+    t.bases = {{{0.36f, 0.72f, 0.36f},    // A
+                {0.33f, 0.52f, 0.85f},    // C
+                {0.95f, 0.70f, 0.25f},    // G
+                {0.86f, 0.33f, 0.30f},    // T
+                {0.62f, 0.62f, 0.62f},    // N: not in the reference
+                {0.72f, 0.68f, 0.80f}}};  // histone protein
+    t.elements = {{{0.56f, 0.56f, 0.56f},    // C
+                   {0.19f, 0.31f, 0.97f},    // N
+                   {1.00f, 0.05f, 0.05f},    // O
+                   {1.00f, 0.50f, 0.00f},    // P
+                   {1.00f, 0.78f, 0.19f},    // S
+                   {0.90f, 0.40f, 0.70f}}};  // other
+    t.outline = {0.25f, 0.22f, 0.30f};
+    return t;
+}
+
+}  // namespace st::frame

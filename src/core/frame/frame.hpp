@@ -1,0 +1,195 @@
+// The frame: plain data saying everything one image draws, decided without
+// GL (in the spirit of Dear ImGui's ImDrawData). build_frame turns a render
+// plan, the genome and a viewport into a Frame; a renderer (headless CLI,
+// desktop window, browser) only executes it. `scaletrotter frame --json`
+// prints it.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/model/genome.hpp"
+#include "core/scale/semantic.hpp"
+
+namespace st::frame {
+
+struct Rgb {
+    float r = 0, g = 0, b = 0;
+};
+
+struct Viewport {
+    int width = 0, height = 0;  // pixels
+};
+
+// Camera-relative view: a world position p (nm) is drawn at
+// proj * view * (p - origin). `view` is a rotation only, so single precision
+// holds from the whole nucleus down to atoms. Matrices are column-major.
+struct View {
+    double origin[3] = {0, 0, 0};  // the eye, nm
+    std::array<float, 16> view{};
+    std::array<float, 16> proj{};
+    double near_nm = 1, far_nm = 10;
+    double fov_y_deg = 40;
+    double tan_half_x = 0, tan_half_y = 0;
+    double focus_distance_nm = 0;  // eye to the point looked at
+    int width = 0, height = 0;     // the viewport
+};
+
+// One sphere of a genome level (or of the linker DNA), as the renderer
+// uploads it: 24 bytes.
+struct SphereInstance {
+    float x, y, z, r;     // nm
+    uint32_t parent;      // the id the next finer layer's mask compares with
+    uint32_t colour;      // palette index (the chromosome)
+};
+static_assert(sizeof(SphereInstance) == 24);
+
+// Instances of one level over one scope, made once and shared by frames
+// (the renderer uploads a block once, keyed by `key`).
+struct InstanceBlock {
+    uint64_t key = 0;
+    LevelId level = LevelId::Chromosome;
+    Range range;  // global indices of the level; the sphere ids are range.begin + i
+    std::vector<SphereInstance> items;
+    size_t bytes() const { return items.size() * sizeof(SphereInstance) + sizeof(*this); }
+};
+
+// A nucleosome of a template layer: where the template goes, per frame
+// (after culling). 56 bytes.
+struct NucleosomeInstance {
+    float pos[3];
+    float rot[9];         // row-major template-to-world rotation
+    uint32_t nucleosome;  // global nucleosome index
+    uint32_t colour;      // palette index
+};
+static_assert(sizeof(NucleosomeInstance) == 56);
+
+// The nucleosome template as tables (from molecule::NucleosomeTemplate).
+struct TemplateItem {
+    float x, y, z, r;    // nm, template frame
+    float colour;        // element colour index (atoms; see Theme::elements)
+    float nucleotide;    // its nucleotide (-1: histone protein)
+    float base;          // the template's own base code (A0 C1 G2 T3 N4, protein 5)
+    float atomic_number; // 0 for nucleotides
+};
+struct TemplateTables {
+    uint64_t key = 0;
+    std::vector<TemplateItem> nucleotides;
+    std::vector<TemplateItem> atoms;  // the DNA's atoms first, then the histones'
+    std::vector<uint8_t> nucleotide_strand;  // 0 or 1 per nucleotide
+    uint32_t dna_atoms = 0;
+    uint32_t first_strand = 0;  // nucleotides of the first DNA chain
+    float radius = 0;           // of the sphere enclosing every atom
+    size_t bytes() const {
+        return (nucleotides.size() + atoms.size()) * sizeof(TemplateItem) + nucleotide_strand.size() + sizeof(*this);
+    }
+};
+
+// The molecular data of one focus strand, made once and kept in the cache.
+struct StrandData {
+    uint64_t key = 0;
+    Range nucleosomes;
+    std::vector<std::array<float, 9>> rotations;  // per nucleosome, row-major
+    std::vector<uint8_t> bases;  // base code per (nucleosome, template nucleotide)
+    InstanceBlock links;         // linker DNA spheres; parent = the nucleosome it leaves
+    size_t bytes() const {
+        return rotations.size() * sizeof(rotations[0]) + bases.size() + links.bytes() + sizeof(*this);
+    }
+};
+
+// How a draw's fragments pick the id that the mask of the layer above
+// compares with.
+enum class MaskId : uint8_t { Self, Parent, Nucleosome, Nucleotide };
+
+// The end fade of a strand: ids within `ends` of either end of `scope` fade out.
+struct Fade {
+    Range scope;
+    float ends = 0;
+};
+
+// A run of sphere instances of one block: ids [run.begin, run.end).
+struct SphereDraw {
+    std::shared_ptr<const InstanceBlock> block;
+    std::vector<Range> runs;  // global ids, inside block->range, after culling
+    uint32_t id_base = 0;     // id written for block item 0 (block->range.begin for genome levels)
+    MaskId mask = MaskId::Parent;
+    Fade fade;                // in the block's index space
+};
+
+// Every template sphere (nucleotides or atoms) at each visible nucleosome.
+struct TemplateDraw {
+    std::shared_ptr<const TemplateTables> tables;
+    std::shared_ptr<const StrandData> strand;
+    bool atoms = false;
+    uint32_t items = 0;  // spheres per nucleosome (nucleotides, DNA atoms, or all atoms)
+    std::vector<NucleosomeInstance> visible;
+    MaskId mask = MaskId::Nucleosome;  // or Nucleotide (atoms over nucleotides)
+    Fade fade;                         // in nucleosome indices
+};
+
+// Colours as data (Mol*'s colour themes): the shaders index these tables.
+enum class Colouring : uint8_t { Single, Chromosome, Nucleotide, Element };
+struct Theme {
+    Rgb single;                      // the nucleus
+    std::vector<Rgb> palette;        // per chromosome index (copies resolved)
+    std::array<Rgb, 6> bases{};      // A, C, G, T, N, histone protein
+    std::array<Rgb, 6> elements{};   // C, N, O, P, S, other
+    Rgb outline;
+    Rgb background{1, 1, 1};
+};
+
+struct Ao {
+    bool enabled = false;
+    float radius_nm = 0;
+    int divisor = 2;    // AO target at 1/2 or 1/4 of the viewport
+    int samples = 16;
+    float strength = 1;
+};
+
+struct Layer {
+    scale::Semantic semantic = scale::Semantic::Nucleus;
+    LevelId level = LevelId::Chromosome;  // genome level of its instances (nucleosomes for templates)
+    bool is_template = false;
+    std::vector<SphereDraw> spheres;       // genome elements, or linker DNA of a template layer
+    std::vector<TemplateDraw> templates;
+    Colouring colouring = Colouring::Single, colouring_to = Colouring::Single;
+    float colour_mix = 0;
+    Range highlight;            // ids drawn lighter (the next focus)
+    float highlight_amount = 0;
+    float opacity = 1;
+    float flatten = 0;
+    int masked_by = -1;         // index of an earlier layer; draw only over its matching ids
+    bool outline = false;
+    Ao ao;
+    uint64_t instances() const;  // spheres submitted
+};
+
+// Maps the ids a layer writes back to what they are.
+struct PickEntry {
+    enum class Kind : uint8_t { Element, TemplateItem, Linker };
+    Kind kind = Kind::Element;
+    uint32_t first_id = 0, count = 0;
+    LevelId level = LevelId::Chromosome;
+    uint32_t element_base = 0;   // Element: element = element_base + (id - first_id)
+    Range nucleosomes;           // TemplateItem: id = (nucleosome - begin) * items + item
+    uint32_t items = 0;
+    bool atoms = false;
+    std::shared_ptr<const TemplateTables> tables;
+    std::shared_ptr<const StrandData> strand;  // Linker: id - first_id indexes strand->links
+};
+
+struct Frame {
+    View view;
+    Theme theme;
+    std::vector<Layer> layers;             // drawn in order
+    std::vector<std::vector<PickEntry>> pick_table;  // per layer
+    std::vector<std::string> notes;        // what is not drawn, and why
+    uint64_t instances() const;
+};
+
+inline constexpr uint32_t kNoId = 0xFFFFFFFFu;
+
+}  // namespace st::frame

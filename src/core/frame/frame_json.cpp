@@ -1,0 +1,97 @@
+#include "core/frame/frame_json.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace st::frame {
+namespace {
+
+using nlohmann::json;
+
+json rgb(Rgb c) { return {c.r, c.g, c.b}; }
+json range(Range r) { return {r.begin, r.end}; }
+const char* name(Colouring c) {
+    static const char* n[] = {"single", "chromosome", "nucleotide", "element"};
+    return n[static_cast<int>(c)];
+}
+const char* name(MaskId m) {
+    static const char* n[] = {"self", "parent", "nucleosome", "nucleotide"};
+    return n[static_cast<int>(m)];
+}
+const char* name(PickEntry::Kind k) {
+    static const char* n[] = {"element", "template-item", "linker"};
+    return n[static_cast<int>(k)];
+}
+
+json sphere_draw(const SphereDraw& d) {
+    json runs = json::array();
+    uint64_t n = 0;
+    for (const Range& r : d.runs) {
+        runs.push_back(range(r));
+        n += r.size();
+    }
+    return {{"level", std::string(level_name(d.block->level))}, {"block", range(d.block->range)}, {"id_base", d.id_base},
+            {"mask_id", name(d.mask)}, {"fade", {{"scope", range(d.fade.scope)}, {"ends", d.fade.ends}}},
+            {"runs", runs}, {"instances", n}};
+}
+
+json template_draw(const TemplateDraw& d) {
+    json nucs = json::array();
+    for (const auto& v : d.visible) nucs.push_back(v.nucleosome);
+    return {{"items", d.atoms ? "atoms" : "nucleotides"}, {"spheres_per_nucleosome", d.items},
+            {"strand", range(d.strand->nucleosomes)}, {"mask_id", name(d.mask)},
+            {"fade", {{"scope", range(d.fade.scope)}, {"ends", d.fade.ends}}},
+            {"visible_nucleosomes", nucs}, {"instances", uint64_t{d.items} * d.visible.size()}};
+}
+
+}  // namespace
+
+std::string to_json(const Frame& f, const Genome& g) {
+    json j;
+    const View& v = f.view;
+    j["view"] = {{"origin_nm", {v.origin[0], v.origin[1], v.origin[2]}}, {"view", v.view}, {"proj", v.proj},
+                 {"near_nm", v.near_nm}, {"far_nm", v.far_nm}, {"fov_y_deg", v.fov_y_deg},
+                 {"viewport", {v.width, v.height}}, {"focus_distance_nm", v.focus_distance_nm}};
+    json palette = json::array();
+    for (size_t i = 0; i < f.theme.palette.size(); ++i)
+        palette.push_back({{"chromosome", i < g.chromosomes.size() ? g.chromosomes[i].name : ""},
+                           {"copy_index", i < g.chromosomes.size() ? g.chromosomes[i].copy_index : 0},
+                           {"rgb", rgb(f.theme.palette[i])}});
+    json bases = json::array(), elements = json::array();
+    for (const Rgb& c : f.theme.bases) bases.push_back(rgb(c));
+    for (const Rgb& c : f.theme.elements) elements.push_back(rgb(c));
+    j["theme"] = {{"single", rgb(f.theme.single)}, {"palette", palette}, {"bases_ACGTN_protein", bases},
+                  {"elements_CNOPS_other", elements}, {"outline", rgb(f.theme.outline)}, {"background", rgb(f.theme.background)}};
+    j["layers"] = json::array();
+    for (size_t i = 0; i < f.layers.size(); ++i) {
+        const Layer& l = f.layers[i];
+        json spheres = json::array(), templates = json::array(), picks = json::array();
+        for (const auto& d : l.spheres) spheres.push_back(sphere_draw(d));
+        for (const auto& d : l.templates) templates.push_back(template_draw(d));
+        for (const auto& e : f.pick_table[i])
+            picks.push_back({{"kind", name(e.kind)}, {"first_id", e.first_id}, {"count", e.count},
+                             {"level", std::string(level_name(e.level))}});
+        j["layers"].push_back({{"semantic", std::string(scale::info(l.semantic).name)},
+                               {"level", std::string(level_name(l.level))},
+                               {"template", l.is_template},
+                               {"colouring", name(l.colouring)},
+                               {"colouring_to", name(l.colouring_to)},
+                               {"colour_mix", l.colour_mix},
+                               {"highlight", range(l.highlight)},
+                               {"highlight_amount", l.highlight_amount},
+                               {"opacity", l.opacity},
+                               {"flatten", l.flatten},
+                               {"masked_by", l.masked_by},
+                               {"outline", l.outline},
+                               {"ao", {{"enabled", l.ao.enabled}, {"radius_nm", l.ao.radius_nm}, {"divisor", l.ao.divisor},
+                                       {"samples", l.ao.samples}, {"strength", l.ao.strength}}},
+                               {"spheres", spheres},
+                               {"templates", templates},
+                               {"pick_table", picks},
+                               {"instances", l.instances()}});
+    }
+    j["instances"] = f.instances();
+    j["notes"] = f.notes;
+    return j.dump(2);
+}
+
+}  // namespace st::frame

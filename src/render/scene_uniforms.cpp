@@ -1,0 +1,26 @@
+#include "render/scene_uniforms.hpp"
+
+namespace st::render {
+
+SceneUniforms::SceneUniforms(const Program& p)
+    : view_(p.uniform("u_view")), proj_(p.uniform("u_proj")), origin_(p.uniform("u_origin")), near_(p.uniform("u_near")),
+      far_(p.uniform("u_far")), colouring_(p.uniform("u_colouring")), colouring_to_(p.uniform("u_colouring_to")),
+      colour_mix_(p.uniform("u_colour_mix")), single_(p.uniform("u_single")), palette_(p.uniform("u_palette")),
+      scope_(p.uniform("u_scope")), fade_(p.uniform("u_fade")) {}
+
+void SceneUniforms::set(const frame::View& v, const frame::Layer& l, const frame::Theme& t, const frame::Fade& fade) const {
+    glUniformMatrix4fv(view_, 1, GL_FALSE, v.view.data());
+    glUniformMatrix4fv(proj_, 1, GL_FALSE, v.proj.data());
+    glUniform3f(origin_, static_cast<float>(v.origin[0]), static_cast<float>(v.origin[1]), static_cast<float>(v.origin[2]));
+    glUniform1f(near_, static_cast<float>(v.near_nm));
+    glUniform1f(far_, static_cast<float>(v.far_nm));
+    glUniform1i(colouring_, static_cast<int>(l.colouring));
+    glUniform1i(colouring_to_, static_cast<int>(l.colouring_to));
+    glUniform1f(colour_mix_, l.colour_mix);
+    glUniform3f(single_, t.single.r, t.single.g, t.single.b);
+    glUniform1i(palette_, kPaletteUnit);
+    glUniform2ui(scope_, fade.scope.begin, fade.scope.end);
+    glUniform1f(fade_, fade.ends);
+}
+
+}  // namespace st::render

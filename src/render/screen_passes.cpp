@@ -1,0 +1,69 @@
+#include "render/screen_passes.hpp"
+
+namespace st::render {
+namespace {
+
+void bind(int unit, GLuint texture, GLint location) {
+    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glUniform1i(location, unit);
+}
+
+}  // namespace
+
+SsaoPass::SsaoPass(GlApi api)
+    : prog_(api, "screen.vert", "ssao.frag"), normal_(prog_.uniform("u_normal")), depth_(prog_.uniform("u_depth")),
+      near_far_(prog_.uniform("u_near_far")), tan_half_(prog_.uniform("u_tan_half")), radius_(prog_.uniform("u_radius")),
+      samples_(prog_.uniform("u_samples")) {}
+
+void SsaoPass::draw(const frame::View& v, const frame::Ao& ao, const LayerTarget& g, Targets& targets) {
+    glBindFramebuffer(GL_FRAMEBUFFER, targets.ao_fbo(ao.divisor));
+    glViewport(0, 0, targets.ao_width(ao.divisor), targets.ao_height(ao.divisor));
+    prog_.use();
+    bind(0, g.normal, normal_);
+    bind(1, g.depth, depth_);
+    glUniform2f(near_far_, static_cast<float>(v.near_nm), static_cast<float>(v.far_nm));
+    glUniform2f(tan_half_, static_cast<float>(v.tan_half_x), static_cast<float>(v.tan_half_y));
+    glUniform1f(radius_, ao.radius_nm);
+    glUniform1i(samples_, ao.samples);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glViewport(0, 0, targets.width(), targets.height());
+    check_gl("SSAO pass");
+}
+
+CompositePass::CompositePass(GlApi api)
+    : prog_(api, "screen.vert", "composite.frag"), albedo_(prog_.uniform("u_albedo")), normal_(prog_.uniform("u_normal")),
+      ao_(prog_.uniform("u_ao")), ids_(prog_.uniform("u_ids")), mask_ids_(prog_.uniform("u_mask_ids")),
+      use_ao_(prog_.uniform("u_use_ao")), masked_(prog_.uniform("u_masked")), flatten_(prog_.uniform("u_flatten")),
+      opacity_(prog_.uniform("u_opacity")), ao_strength_(prog_.uniform("u_ao_strength")) {}
+
+void CompositePass::draw(const frame::Layer& l, const LayerTarget& g, GLuint ao_texture, const LayerTarget* mask) {
+    prog_.use();
+    bind(0, g.albedo, albedo_);
+    bind(1, g.normal, normal_);
+    bind(2, ao_texture, ao_);
+    bind(3, g.ids, ids_);
+    bind(4, mask ? mask->ids : g.ids, mask_ids_);
+    glUniform1i(use_ao_, l.ao.enabled ? 1 : 0);
+    glUniform1i(masked_, mask ? 1 : 0);
+    glUniform1f(flatten_, l.flatten);
+    glUniform1f(opacity_, l.opacity);
+    glUniform1f(ao_strength_, l.ao.strength);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    check_gl("composite pass");
+}
+
+OutlinePass::OutlinePass(GlApi api)
+    : prog_(api, "screen.vert", "outline.frag"), albedo_(prog_.uniform("u_albedo")), colour_(prog_.uniform("u_outline_colour")),
+      opacity_(prog_.uniform("u_opacity")) {}
+
+void OutlinePass::draw(const frame::Layer& l, const frame::Theme& t, const LayerTarget& g) {
+    prog_.use();
+    bind(0, g.albedo, albedo_);
+    glUniform3f(colour_, t.outline.r, t.outline.g, t.outline.b);
+    glUniform1f(opacity_, l.opacity);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    check_gl("outline pass");
+}
+
+}  // namespace st::render

@@ -1,0 +1,58 @@
+// The full-screen passes, one class per program: SSAO from a layer's
+// normals and depth, the composite that shades a layer and blends it over
+// the frame (flattening, opacity, the mask against an earlier layer's ids),
+// and the outline around a layer's shape.
+#pragma once
+
+#include "core/frame/frame.hpp"
+#include "render/gl_util.hpp"
+#include "render/targets.hpp"
+
+namespace st::render {
+
+class SsaoPass {
+public:
+    explicit SsaoPass(GlApi api);
+    void draw(const frame::View& v, const frame::Ao& ao, const LayerTarget& g, Targets& targets);
+
+private:
+    Program prog_;
+    GLint normal_, depth_, near_far_, tan_half_, radius_, samples_;
+};
+
+class CompositePass {
+public:
+    explicit CompositePass(GlApi api);
+    // mask: the ids of the layer this one is masked by (null: none).
+    void draw(const frame::Layer& l, const LayerTarget& g, GLuint ao_texture, const LayerTarget* mask);
+
+private:
+    Program prog_;
+    GLint albedo_, normal_, ao_, ids_, mask_ids_, use_ao_, masked_, flatten_, opacity_, ao_strength_;
+};
+
+class OutlinePass {
+public:
+    explicit OutlinePass(GlApi api);
+    void draw(const frame::Layer& l, const frame::Theme& t, const LayerTarget& g);
+
+private:
+    Program prog_;
+    GLint albedo_, colour_, opacity_;
+};
+
+// The vertex array bound while the full-screen passes draw (screen.vert
+// makes its triangle from gl_VertexID; core GL needs a vertex array bound).
+class ScreenTriangle {
+public:
+    ScreenTriangle() { glGenVertexArrays(1, &vao_); }
+    ~ScreenTriangle() { glDeleteVertexArrays(1, &vao_); }
+    ScreenTriangle(const ScreenTriangle&) = delete;
+    ScreenTriangle& operator=(const ScreenTriangle&) = delete;
+    void bind() const { glBindVertexArray(vao_); }
+
+private:
+    GLuint vao_ = 0;
+};
+
+}  // namespace st::render

@@ -1,0 +1,101 @@
+#include "render/template_pass.hpp"
+
+#include <fmt/format.h>
+#include <vector>
+
+#include "render/targets.hpp"
+
+namespace st::render {
+namespace {
+
+// Row 0: xyz, radius; row 1: colour index, nucleotide (-1: none), base code, atomic number.
+GLuint table_texture(const std::vector<frame::TemplateItem>& items, size_t& bytes) {
+    static_assert(sizeof(frame::TemplateItem) == 32);
+    const int w = static_cast<int>(items.size());
+    std::vector<float> data(static_cast<size_t>(w) * 8);
+    for (int i = 0; i < w; ++i) {
+        const auto& it = items[static_cast<size_t>(i)];
+        const float row0[4] = {it.x, it.y, it.z, it.r}, row1[4] = {it.colour, it.nucleotide, it.base, it.atomic_number};
+        for (int k = 0; k < 4; ++k) {
+            data[static_cast<size_t>(i) * 4 + k] = row0[k];
+            data[static_cast<size_t>(w) * 4 + static_cast<size_t>(i) * 4 + k] = row1[k];
+        }
+    }
+    const GLuint t = make_texture(GL_RGBA32F, GL_RGBA, GL_FLOAT, w, 2, GL_NEAREST);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, 2, GL_RGBA, GL_FLOAT, data.data());
+    bytes = data.size() * sizeof(float);
+    check_gl("template upload");
+    return t;
+}
+
+}  // namespace
+
+TemplatePass::TemplatePass(GlApi api)
+    : prog_(api, "template.vert", "sphere.frag"), scene_(prog_), template_(prog_.uniform("u_template")),
+      bases_(prog_.uniform("u_bases")), items_(prog_.uniform("u_items")), parent_items_(prog_.uniform("u_parent_items")),
+      mask_mode_(prog_.uniform("u_mask_mode")), radius_scale_(prog_.uniform("u_radius_scale")),
+      base_colours_(prog_.uniform("u_base_colours")), element_colours_(prog_.uniform("u_element_colours")) {
+    glGenVertexArrays(1, &vao_);
+    glGenBuffers(1, &instances_);
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture_);
+}
+
+TemplatePass::~TemplatePass() {
+    glDeleteVertexArrays(1, &vao_);
+    glDeleteBuffers(1, &instances_);
+}
+
+uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const frame::Theme& t, GpuCache& gpu, int& draws) {
+    uint64_t n = 0;
+    for (const frame::TemplateDraw& d : l.templates) {
+        if (d.visible.empty()) continue;
+        const frame::TemplateTables& tt = *d.tables;
+        const auto& items = d.atoms ? tt.atoms : tt.nucleotides;
+        if (static_cast<GLint>(items.size()) > max_texture_)
+            throw GlError(fmt::format("template of {} spheres exceeds the texture size {}", items.size(), max_texture_));
+        const GLuint table = gpu.texture(tt.key ^ (d.atoms ? 0xA7 : 0x1C), [&](size_t& bytes) { return table_texture(items, bytes); });
+        const frame::StrandData& s = *d.strand;
+        const auto nn = static_cast<int>(tt.nucleotides.size()), ns = static_cast<int>(s.nucleosomes.size());
+        const GLuint bases = gpu.texture(s.key, [&](size_t& bytes) {
+            const GLuint tex = make_texture(GL_R8, GL_RED, GL_UNSIGNED_BYTE, nn, ns, GL_NEAREST);
+            glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+            glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, nn, ns, GL_RED, GL_UNSIGNED_BYTE, s.bases.data());
+            bytes = s.bases.size();
+            check_gl("strand bases");
+            return tex;
+        });
+        prog_.use();
+        scene_.set(v, l, t, d.fade);
+        glUniform3fv(base_colours_, 6, &t.bases[0].r);
+        glUniform3fv(element_colours_, 6, &t.elements[0].r);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, table);
+        glUniform1i(template_, 0);
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_2D, bases);
+        glUniform1i(bases_, 1);
+        glUniform1ui(items_, d.items);
+        glUniform1ui(parent_items_, static_cast<GLuint>(nn));
+        glUniform1i(mask_mode_, d.mask == frame::MaskId::Nucleotide ? 1 : 0);
+        glUniform1f(radius_scale_, 1.0f);
+        glBindVertexArray(vao_);
+        glBindBuffer(GL_ARRAY_BUFFER, instances_);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(d.visible.size() * sizeof(frame::NucleosomeInstance)),
+                     d.visible.data(), GL_STREAM_DRAW);
+        constexpr auto stride = static_cast<GLsizei>(sizeof(frame::NucleosomeInstance));
+        for (GLuint a = 0; a < 5; ++a) {
+            glEnableVertexAttribArray(a);
+            glVertexAttribDivisor(a, 1);
+        }
+        for (GLuint a = 0; a < 4; ++a)
+            glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(uintptr_t{a} * 12));
+        glVertexAttribIPointer(4, 2, GL_UNSIGNED_INT, stride, reinterpret_cast<const void*>(uintptr_t{48}));
+        glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), static_cast<GLsizei>(d.visible.size()));
+        n += uint64_t{d.items} * d.visible.size();
+        ++draws;
+        check_gl("template pass");
+    }
+    return n;
+}
+
+}  // namespace st::render
