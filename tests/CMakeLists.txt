@@ -8,8 +8,9 @@ add_executable(st_tests
   core/io/tdg_test.cpp
   core/io/malformed_test.cpp
   core/plan/plan_test.cpp
-  core/molecule/template_test.cpp)
-target_link_libraries(st_tests PRIVATE st_molecule st_core st_warnings_base GTest::gtest_main)
+  core/molecule/template_test.cpp
+  core/frame/frame_test.cpp)
+target_link_libraries(st_tests PRIVATE st_frame st_molecule st_core st_warnings_base GTest::gtest_main)
 target_compile_definitions(st_tests PRIVATE
   ST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

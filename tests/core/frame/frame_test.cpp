@@ -1,0 +1,390 @@
+// The frame layer without GL: culling against each plane of the view, runs
+// split by the view, colours per level and copy, mask targets, the pick
+// table at all eight levels, the cache's byte limit, and resizes.
+#include <cmath>
+#include <gtest/gtest.h>
+
+#include "core/frame/build_frame.hpp"
+#include "core/frame/colours.hpp"
+#include "core/frame/culler.hpp"
+#include "core/frame/frame_json.hpp"
+#include "core/frame/pick.hpp"
+#include "core/molecule/template.hpp"
+#include "core/synth/generator.hpp"
+
+using namespace st;
+using frame::MaskId;
+using frame::PickResult;
+
+namespace {
+
+const Genome& mini() {
+    static const Genome g = [] {
+        synth::GeneratorOptions o;
+        synth::apply_preset("mini", o);
+        return synth::generate(o);
+    }();
+    return g;
+}
+
+// A camera at the origin looking down -z with a 90 degree field of view:
+// the side planes are |x| = z and |y| = z (square viewport).
+frame::View simple_view(int w = 100, int h = 100) {
+    plan::Camera c;
+    c.eye = {0, 0, 0};
+    c.target = {0, 0, -1};
+    c.up = {0, 1, 0};
+    c.fov_deg = 90;
+    c.near_nm = 10;
+    c.far_nm = 1000;
+    c.distance_nm = 100;
+    return frame::make_view(c, {w, h});
+}
+
+// One chromosome, three loci far apart (at x = -3000 and 3000 nm on the x
+// axis, the middle one 2000 nm above it), two fibers each.
+Genome row_of_loci() {
+    Genome g;
+    g.level_count = 3;
+    g.chromosomes = {{"chr1", Copy::Maternal, 0, 6000}};
+    Level& c = g.levels[0];
+    c.pos = {{0, 0, -500}};
+    c.radius = {4000};
+    c.start = {0};
+    Level& l = g.levels[1];
+    l.pos = {{-3000, 0, -500}, {0, 2000, -500}, {3000, 0, -500}};
+    l.uniform_radius = 100;
+    l.start = {0, 2000, 4000};
+    l.parent = {0, 0, 0};
+    Level& f = g.levels[2];
+    f.pos = {{-3050, 0, -500}, {-2950, 0, -500}, {-50, 2000, -500}, {50, 2000, -500}, {2950, 0, -500}, {3050, 0, -500}};
+    f.uniform_radius = 50;
+    f.start = {0, 1000, 2000, 3000, 4000, 5000};
+    f.parent = {0, 0, 1, 1, 2, 2};
+    EXPECT_EQ(finish_levels(g), "");
+    compute_bounds(g);
+    return g;
+}
+
+struct Journey {
+    scale::ScaleParams p;
+    plan::Focus focus = plan::resolve_focus(mini(), plan::parse_focus("chr7"), p);
+    frame::FrameCache cache;
+    frame::Assets assets{&molecule::builtin_template(), nullptr};
+    frame::Frame at(double s, frame::Viewport vp = {320, 180}) {
+        return frame::build_frame(mini(), plan::build_plan(mini(), s, 0, focus, p), p, assets, vp, cache);
+    }
+};
+
+// The pixel ids a layer would have written for one of its instances.
+frame::PixelIds ids_for(const frame::Frame& f, size_t layer, uint32_t own, uint32_t mask) {
+    frame::PixelIds ids(f.layers.size(), {frame::kNoId, frame::kNoId});
+    ids[layer] = {own, mask};
+    return ids;
+}
+
+}  // namespace
+
+TEST(Culler, SphereJustInsideOrOutsideEachPlane) {
+    const frame::Frustum f(simple_view());
+    const double r = 5, z = -500;  // side planes at |x| = |y| = 500 here
+    const double in = 500 + r * std::sqrt(2.0) - 0.5, out = 500 + r * std::sqrt(2.0) + 0.5;
+    for (int axis = 0; axis < 2; ++axis)
+        for (int sign = -1; sign <= 1; sign += 2) {
+            Vec3 a{0, 0, static_cast<float>(z)}, b = a;
+            (axis == 0 ? a.x : a.y) = static_cast<float>(sign * in);
+            (axis == 0 ? b.x : b.y) = static_cast<float>(sign * out);
+            EXPECT_TRUE(f.intersects(a, r)) << "axis " << axis << " sign " << sign;
+            EXPECT_FALSE(f.intersects(b, r)) << "axis " << axis << " sign " << sign;
+        }
+    EXPECT_TRUE(f.intersects({0, 0, -(10 - 4.5f)}, r));    // reaches past the near plane
+    EXPECT_FALSE(f.intersects({0, 0, -(10 - 5.5f)}, r));   // wholly in front of it
+    EXPECT_TRUE(f.intersects({0, 0, -(1000 + 4.5f)}, r));  // reaches before the far plane
+    EXPECT_FALSE(f.intersects({0, 0, -(1000 + 5.5f)}, r)); // wholly behind it
+    EXPECT_FALSE(f.intersects({0, 0, 100}, r));            // behind the camera
+}
+
+TEST(Culler, FlatArraysGiveTheSameAnswers) {
+    const frame::Frustum f(simple_view());
+    const std::vector<Vec3> c = {{0, 0, -100}, {0, 0, 100}, {400, 0, -500}, {600, 0, -500}};
+    std::vector<uint8_t> out;
+    f.test(c.data(), nullptr, 5.0f, c.size(), out);
+    EXPECT_EQ(out, (std::vector<uint8_t>{1, 0, 1, 0}));
+}
+
+TEST(Culler, RunsAreSplitByTheView) {
+    const Genome g = row_of_loci();
+    auto camera = [](double y, double fov) {
+        plan::Camera c;
+        c.eye = {0, y, 5000};
+        c.target = {0, y, -500};
+        c.up = {0, 1, 0};
+        c.fov_deg = fov;
+        c.near_nm = 10;
+        c.far_nm = 20000;
+        c.distance_nm = 5500;
+        return c;
+    };
+    auto runs = [&](const plan::Camera& c, frame::Viewport vp) {
+        return frame::visible_runs(g, LevelId::Fiber, {0, 6}, frame::Frustum(frame::make_view(c, vp)));
+    };
+    // Wide view: all six fibers in one run.
+    const auto all = runs(camera(1000, 90), {100, 100});
+    ASSERT_EQ(all.size(), 1u);
+    EXPECT_EQ(all[0].begin, 0u);
+    EXPECT_EQ(all[0].end, 6u);
+    // Narrow view on the middle locus: its two fibers only.
+    const auto mid = runs(camera(2000, 5), {100, 100});
+    ASSERT_EQ(mid.size(), 1u);
+    EXPECT_EQ(mid[0].begin, 2u);
+    EXPECT_EQ(mid[0].end, 4u);
+    // A wide strip through the outer loci, below the middle one: two runs, split by the view.
+    const auto split = runs(camera(0, 5), {400, 20});
+    ASSERT_EQ(split.size(), 2u);
+    EXPECT_EQ(split[0].begin, 0u);
+    EXPECT_EQ(split[0].end, 2u);
+    EXPECT_EQ(split[1].begin, 4u);
+    EXPECT_EQ(split[1].end, 6u);
+}
+
+TEST(Frame, ColoursPerLevelAndCopy) {
+    Journey j;
+    const frame::Frame nucleus = j.at(0);
+    ASSERT_EQ(nucleus.layers.size(), 1u);
+    EXPECT_EQ(nucleus.layers[0].colouring, frame::Colouring::Single);
+    EXPECT_TRUE(nucleus.layers[0].outline);
+    const frame::Frame loci = j.at(1);
+    EXPECT_EQ(loci.layers[0].colouring, frame::Colouring::Chromosome);
+    // The palette follows the chromosome index: copies share the hue, the second is darker.
+    const Genome& g = mini();
+    ASSERT_EQ(loci.theme.palette.size(), g.chromosomes.size());
+    const auto a = find_chromosome(g, "chr7", 0), b = find_chromosome(g, "chr7", 1);
+    ASSERT_TRUE(a && b);
+    const frame::Rgb ca = loci.theme.palette[*a], cb = loci.theme.palette[*b];
+    EXPECT_NEAR(cb.r / ca.r, 0.82, 1e-4);
+    EXPECT_NEAR(cb.g / ca.g, 0.82, 1e-4);
+    EXPECT_NE(loci.theme.palette[*find_chromosome(g, "chr1")].g, ca.g);
+    // Each instance carries its chromosome as palette index.
+    const auto& d = loci.layers[0].spheres.at(0);
+    for (uint32_t i = d.block->range.begin; i < d.block->range.end; i += 97)
+        EXPECT_EQ(d.block->items[i - d.block->range.begin].colour, chromosome_of(g, LevelId::Locus, i));
+    // Nucleotide colours from the nucleotides level, element colours at the atoms.
+    EXPECT_EQ(j.at(5).layers[0].colouring, frame::Colouring::Nucleotide);
+    EXPECT_EQ(j.at(7).layers[0].colouring, frame::Colouring::Element);
+    const frame::Frame mid = j.at(6.55);
+    EXPECT_EQ(mid.layers[0].colouring_to, frame::Colouring::Element);
+    EXPECT_GT(mid.layers[0].colour_mix, 0.0f);
+    // The highlight of the next focus: the focus chromosome's loci at the chromosome level.
+    const Range chr7 = descendants(g, LevelId::Chromosome, j.focus.chromosome, LevelId::Locus);
+    EXPECT_EQ(loci.layers[0].highlight.begin, chr7.begin);
+    EXPECT_EQ(loci.layers[0].highlight.end, chr7.end);
+}
+
+TEST(Frame, MaskTargetsAreExplicitLayerIndices) {
+    Journey j;
+    const frame::Frame emb = j.at(0.5);
+    ASSERT_EQ(emb.layers.size(), 2u);
+    EXPECT_EQ(emb.layers[0].masked_by, -1);
+    EXPECT_EQ(emb.layers[1].masked_by, 0);
+    EXPECT_EQ(emb.layers[1].spheres[0].mask, MaskId::Parent);
+    const frame::Frame to_template = j.at(3.5);
+    ASSERT_EQ(to_template.layers.size(), 2u);
+    EXPECT_TRUE(to_template.layers[1].is_template);
+    EXPECT_EQ(to_template.layers[1].masked_by, 0);
+    EXPECT_EQ(to_template.layers[1].templates[0].mask, MaskId::Nucleosome);
+    const frame::Frame to_atoms = j.at(5.5);
+    ASSERT_EQ(to_atoms.layers.size(), 2u);
+    EXPECT_EQ(to_atoms.layers[1].templates[0].mask, MaskId::Nucleotide);
+    EXPECT_TRUE(to_atoms.layers[1].templates[0].atoms);
+    // Without a template the molecular layers are left out, with a note,
+    // and nothing is masked by a layer that is not there.
+    j.assets.nucleosome_template = nullptr;
+    const frame::Frame none = j.at(3.5);
+    ASSERT_EQ(none.layers.size(), 1u);
+    EXPECT_FALSE(none.notes.empty());
+    const frame::Frame atoms = j.at(5.5);
+    EXPECT_TRUE(atoms.layers.empty());
+}
+
+TEST(Frame, HistonesAndAoFollowTheLevel) {
+    Journey j;
+    const auto& t = molecule::builtin_template();
+    const frame::Frame atoms = j.at(7);
+    EXPECT_EQ(atoms.layers[0].templates[0].items, t.dna_atoms.size() + t.protein_atoms.size());
+    j.p.histones = 0;
+    EXPECT_EQ(j.at(7).layers[0].templates[0].items, t.dna_atoms.size());
+    EXPECT_EQ(j.at(6).layers[0].templates[0].items, t.dna_atoms.size());
+    // A flat layer has no AO; the AO radius is in nm.
+    Journey k;
+    const frame::Frame flat = k.at(0.9);
+    EXPECT_FALSE(flat.layers[0].ao.enabled);
+    EXPECT_TRUE(flat.layers[1].ao.enabled);
+    EXPECT_GT(flat.layers[1].ao.radius_nm, 0.0f);
+}
+
+TEST(Frame, PickTableAtAllEightLevels) {
+    Journey j;
+    const Genome& g = mini();
+    const auto& t = molecule::builtin_template();
+    const LevelId sphere_level[4] = {LevelId::Chromosome, LevelId::Locus, LevelId::Fiber, LevelId::Nucleosome};
+    for (int s = 0; s < 8; ++s) {
+        SCOPED_TRACE(s);
+        const frame::Frame f = j.at(s);
+        ASSERT_EQ(f.layers.size(), 1u);
+        const frame::Layer& l = f.layers[0];
+        if (s < 4) {
+            const auto& d = l.spheres.at(0);
+            ASSERT_FALSE(d.runs.empty());
+            const uint32_t e = d.runs.back().end - 1;
+            const PickResult r = frame::resolve_pick(g, f, ids_for(f, 0, d.id_base + (e - d.block->range.begin), 0));
+            EXPECT_EQ(r.what, PickResult::What::Element);
+            EXPECT_EQ(r.level, sphere_level[s]);
+            EXPECT_EQ(r.element, e);
+            EXPECT_EQ(r.chromosome, chromosome_of(g, sphere_level[s], e));
+            EXPECT_EQ(r.bp, genomic_range(g, sphere_level[s], e).begin);
+            continue;
+        }
+        const auto& d = l.templates.at(0);
+        ASSERT_FALSE(d.visible.empty());
+        const uint32_t nuc = d.visible.back().nucleosome;
+        const uint32_t local = nuc - d.strand->nucleosomes.begin;
+        // The last sphere of the template at that nucleosome.
+        const uint32_t item = d.items - 1;
+        const PickResult r = frame::resolve_pick(g, f, ids_for(f, 0, local * d.items + item, nuc));
+        EXPECT_EQ(r.level, LevelId::Nucleosome);
+        EXPECT_EQ(r.element, nuc);
+        EXPECT_EQ(r.chromosome, chromosome_of(g, LevelId::Nucleosome, nuc));
+        const uint32_t start = genomic_range(g, LevelId::Nucleosome, nuc).begin;
+        if (s < 6) {
+            EXPECT_EQ(r.what, PickResult::What::Nucleotide);
+            EXPECT_EQ(r.nucleotide, item);
+            EXPECT_EQ(r.strand, t.nucleotides[item].strand);
+            // The last nucleotide of the second chain pairs with the first chain's first base.
+            EXPECT_EQ(r.bp, start);
+        } else if (s == 6) {
+            EXPECT_EQ(r.what, PickResult::What::Atom);
+            EXPECT_FALSE(r.histone);
+            EXPECT_EQ(r.atom, item);
+            EXPECT_EQ(r.nucleotide, t.dna_atoms[item].nucleotide);
+            EXPECT_EQ(r.atomic_number, t.dna_atoms[item].element);
+        } else {
+            EXPECT_EQ(r.what, PickResult::What::Atom);
+            EXPECT_TRUE(r.histone);  // the last atoms are the histones'
+            EXPECT_EQ(r.nucleotide, frame::kNoId);
+            EXPECT_EQ(r.bp, start);
+        }
+        // The first nucleotide of the first chain is at the nucleosome's start.
+        if (s == 5) {
+            const PickResult first = frame::resolve_pick(g, f, ids_for(f, 0, local * d.items, nuc));
+            EXPECT_EQ(first.bp, start);
+            EXPECT_EQ(first.strand, 0);
+            const PickResult tenth = frame::resolve_pick(g, f, ids_for(f, 0, local * d.items + 10, nuc));
+            EXPECT_EQ(tenth.bp, start + 10);
+        }
+    }
+    // Linker DNA at the nucleosomes level resolves to the nucleosome it leaves.
+    const frame::Frame f = j.at(4);
+    ASSERT_EQ(f.layers[0].spheres.size(), 1u);
+    const auto& links = f.layers[0].spheres[0];
+    const auto& first_link = links.block->items[0];
+    const PickResult r = frame::resolve_pick(g, f, ids_for(f, 0, links.id_base, first_link.parent));
+    EXPECT_EQ(r.what, PickResult::What::Linker);
+    EXPECT_EQ(r.element, first_link.parent);
+    EXPECT_FALSE(frame::resolve_pick(g, f, ids_for(f, 0, frame::kNoId, 0)).hit());
+}
+
+TEST(Frame, PickChoosesTheLayerThatShows) {
+    Journey j;
+    const Genome& g = mini();
+    const frame::Frame f = j.at(0.5);  // loci (layer 1) fading in over the flat nucleus (layer 0)
+    ASSERT_EQ(f.layers.size(), 2u);
+    const auto& loci = f.layers[1].spheres[0];
+    const uint32_t locus = loci.runs.at(0).begin;
+    const uint32_t chrom = chromosome_of(g, LevelId::Locus, locus);
+    frame::PixelIds ids = {{chrom, chrom}, {locus, chrom}};
+    // The loci are at opacity 0.5 here: at least half opaque, so the locus is picked.
+    ASSERT_GE(f.layers[1].opacity, 0.5f);
+    PickResult r = frame::resolve_pick(g, f, ids);
+    EXPECT_EQ(r.layer, 1);
+    EXPECT_EQ(r.level, LevelId::Locus);
+    EXPECT_EQ(r.element, locus);
+    // Over another chromosome of the nucleus the mask hides the locus: the chromosome is picked.
+    ids[0] = {chrom + 1, chrom + 1};
+    r = frame::resolve_pick(g, f, ids);
+    EXPECT_EQ(r.layer, 0);
+    EXPECT_EQ(r.element, chrom + 1);
+    // Early in the fade-in the nucleus is what one sees.
+    const frame::Frame early = j.at(0.35);
+    ASSERT_EQ(early.layers.size(), 2u);
+    ASSERT_LT(early.layers[1].opacity, 0.5f);
+    r = frame::resolve_pick(g, early, {{chrom, chrom}, {locus, chrom}});
+    EXPECT_EQ(r.layer, 0);
+    EXPECT_EQ(r.level, LevelId::Chromosome);
+}
+
+TEST(FrameCache, EvictsLeastRecentlyUsedBeyondItsLimit) {
+    struct Blob {
+        size_t n;
+        size_t bytes() const { return n; }
+    };
+    frame::FrameCache c(1000);
+    auto a = c.get<Blob>(1, [] { return Blob{400}; });
+    auto b = c.get<Blob>(2, [] { return Blob{400}; });
+    EXPECT_EQ(c.bytes(), 800u);
+    c.get<Blob>(1, [] { return Blob{0}; });  // a hit: 1 becomes the most recent
+    EXPECT_EQ(c.hits(), 1u);
+    c.get<Blob>(3, [] { return Blob{400}; });  // evicts 2, the least recent
+    EXPECT_TRUE(c.contains(1));
+    EXPECT_FALSE(c.contains(2));
+    EXPECT_TRUE(c.contains(3));
+    EXPECT_LE(c.bytes(), 1000u);
+    auto big = c.get<Blob>(4, [] { return Blob{5000}; });  // larger than the limit: returned, not kept
+    EXPECT_EQ(big->n, 5000u);
+    EXPECT_FALSE(c.contains(4));
+    EXPECT_EQ(b->n, 400u);  // an evicted entry lives on while a frame holds it
+}
+
+TEST(FrameCache, MovingTheFocusKeepsMemoryBounded) {
+    // Strands all along chr7 at the atoms level: the cache never passes its limit.
+    const Genome& g = mini();
+    scale::ScaleParams p;
+    frame::FrameCache cache(size_t{4} << 20);
+    frame::Assets assets{&molecule::builtin_template(), nullptr};
+    const auto c = *find_chromosome(g, "chr7");
+    const Range r = genomic_range(g, LevelId::Chromosome, c);
+    size_t peak = 0;
+    for (int k = 0; k < 40; ++k) {
+        plan::FocusSpec spec{"chr7", 0, static_cast<int64_t>(r.begin + (r.end - r.begin) * (k + 0.5) / 40)};
+        const auto focus = plan::resolve_focus(g, spec, p);
+        const frame::Frame f = frame::build_frame(g, plan::build_plan(g, 7, 0, focus, p), p, assets, {320, 180}, cache);
+        ASSERT_EQ(f.layers.size(), 1u);
+        peak = std::max(peak, cache.bytes());
+    }
+    EXPECT_LE(peak, cache.max_bytes());
+    EXPECT_GT(cache.misses(), 20u);
+}
+
+TEST(Frame, ResizeWithANewAspectRatio) {
+    Journey j;
+    const frame::Frame wide = j.at(2, {1280, 720});
+    const frame::Frame tall = j.at(2, {720, 1280});
+    EXPECT_EQ(wide.view.width, 1280);
+    EXPECT_EQ(tall.view.height, 1280);
+    EXPECT_NEAR(wide.view.tan_half_x / wide.view.tan_half_y, 1280.0 / 720.0, 1e-9);
+    EXPECT_NEAR(tall.view.tan_half_x / tall.view.tan_half_y, 720.0 / 1280.0, 1e-9);
+    EXPECT_NEAR(wide.view.proj[5], tall.view.proj[5], 1e-6);  // same vertical field of view
+    EXPECT_NEAR(wide.view.proj[0] / tall.view.proj[0], (720.0 / 1280.0) / (1280.0 / 720.0), 1e-5);
+    // A narrower view sees fewer fibers.
+    EXPECT_LT(tall.instances(), wide.instances());
+    EXPECT_THROW(j.at(2, {0, 10}), std::invalid_argument);
+}
+
+TEST(Frame, JsonSaysWhatIsDrawn) {
+    Journey j;
+    const frame::Frame f = j.at(4.0);
+    const std::string s = frame::to_json(f, mini());
+    EXPECT_NE(s.find("\"visible_nucleosomes\""), std::string::npos);
+    EXPECT_NE(s.find("\"pick_table\""), std::string::npos);
+    EXPECT_NE(s.find("\"masked_by\""), std::string::npos);
+    EXPECT_NE(s.find("\"linker\""), std::string::npos);
+}
