@@ -14,3 +14,12 @@ if grep -rqE 'epoxy|EGL|OpenGL|glfw' "$root/src/core/CMakeLists.txt"; then
   exit 1
 fi
 echo "layering ok: src/core and apps/cli include no GL, EGL or window headers"
+# The renderer draws frames: it may include the frame layer and the plain
+# model and scale types it carries, never the molecule module, plans or I/O.
+bad=$(grep -rnE '#\s*include\s*"core/' "$root/src/render" | grep -vE '"core/(frame|model|scale/semantic)[^"]*"' || true)
+if [ -n "$bad" ]; then
+  echo "src/render includes core code other than core/frame and the model types:"
+  echo "$bad"
+  exit 1
+fi
+echo "layering ok: src/render includes only core/frame and the model types"

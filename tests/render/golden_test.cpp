@@ -18,6 +18,7 @@
 #include "core/synth/generator.hpp"
 #include "render/context.hpp"
 #include "render/gl_util.hpp"
+#include "render/gpu_cache.hpp"
 #include "render/renderer.hpp"
 
 using namespace st;
@@ -96,16 +97,18 @@ const Golden kGoldens[] = {
 
 }  // namespace
 
-class GlGolden : public ::testing::TestWithParam<Golden> {};
+namespace {
 
-TEST_P(GlGolden, MatchesWithinThresholds) {
-    const Golden& gd = GetParam();
-    const render::Image img = render_at(gd.scale);
-    const std::string actual = out_dir() + "/" + gd.name + ".png";
+// Compares an image with tests/golden/NAME.png within the thresholds; on
+// failure writes the actual image and the difference to the output folder.
+void expect_golden(const render::Image& img, const std::string& name, int max_diff, double mean_diff, const char* reason) {
+    const std::string actual = out_dir() + "/" + name + ".png";
     io::write_png(actual, img.width, img.height, img.rgba);
-    const std::string golden = std::string(ST_GOLDEN_DIR) + "/" + gd.name + ".png";
-    if (!std::filesystem::exists(golden))
-        FAIL() << "no golden " << golden << "; look at " << actual << " and run scripts/approve-goldens.sh";
+    const std::string golden = std::string(ST_GOLDEN_DIR) + "/" + name + ".png";
+    if (!std::filesystem::exists(golden)) {
+        ADD_FAILURE() << "no golden " << golden << "; look at " << actual << " and run scripts/approve-goldens.sh";
+        return;
+    }
     int w = 0, h = 0;
     std::vector<uint8_t> ref;
     io::read_png(golden, w, h, ref);
@@ -122,19 +125,66 @@ TEST_P(GlGolden, MatchesWithinThresholds) {
         diff[i] = static_cast<uint8_t>(255 - std::min(255, d * 4));
     }
     const double mean = sum / (ref.size() / 4 * 3);
-    RecordProperty("max_diff", worst);
-    RecordProperty("mean_diff", std::to_string(mean));
-    if (worst > gd.max_diff || mean > gd.mean_diff) {
-        io::write_png(out_dir() + "/" + gd.name + ".diff.png", w, h, diff);
-        ADD_FAILURE() << gd.name << ": max " << worst << " (allowed " << gd.max_diff << "), mean " << mean << " (allowed "
-                      << gd.mean_diff << ") - " << gd.reason << ". Actual: " << actual;
+    ::testing::Test::RecordProperty("max_diff", worst);
+    ::testing::Test::RecordProperty("mean_diff", std::to_string(mean));
+    if (worst > max_diff || mean > mean_diff) {
+        io::write_png(out_dir() + "/" + name + ".diff.png", w, h, diff);
+        ADD_FAILURE() << name << ": max " << worst << " (allowed " << max_diff << "), mean " << mean << " (allowed " << mean_diff
+                      << ") - " << reason << ". Actual: " << actual;
     } else if (!std::getenv("ST_GOLDEN_KEEP")) {
         std::filesystem::remove(actual);  // keep the output folder for failures (ST_GOLDEN_KEEP=1: keep all)
     }
 }
 
+}  // namespace
+
+class GlGolden : public ::testing::TestWithParam<Golden> {};
+
+TEST_P(GlGolden, MatchesWithinThresholds) {
+    const Golden& gd = GetParam();
+    expect_golden(render_at(gd.scale), gd.name, gd.max_diff, gd.mean_diff, gd.reason);
+}
+
 INSTANTIATE_TEST_SUITE_P(Levels, GlGolden, ::testing::ValuesIn(kGoldens),
                          [](const ::testing::TestParamInfo<Golden>& p) { return std::string(p.param.name); });
+
+// One golden per feature, each with the parameters that isolate it.
+struct Feature {
+    const char* name;
+    double scale;
+    void (*params)(scale::ScaleParams&);
+    int max_diff;
+    double mean_diff;
+    const char* reason;
+};
+
+const Feature kFeatures[] = {
+    {"feature_mask_by_parent", 1.5,
+     [](scale::ScaleParams& p) {
+         p.flatten_end = 0.1, p.fade_in_begin = 0.0, p.fade_in_end = 0.2, p.fade_out_begin = 0.99, p.fade_out_end = 1.0;
+     },
+     72, 1.2, "opaque fibers only over their own flat locus; mask edges are one pixel either way"},
+    {"feature_outline", 0.0, [](scale::ScaleParams& p) { p.ssao_strength = 0; }, 32, 0.3,
+     "the nucleus without SSAO: the outline and diffuse light only, edge pixels may round"},
+    {"feature_strand_end_fade", 4.0, [](scale::ScaleParams& p) { p.strand_fibers = 1, p.strand_fade = 0.45; }, 96, 2.0,
+     "a one-fiber strand whose ends fade over 45% of it; pixel-wide nucleotides"},
+    {"feature_histones_off", 7.0, [](scale::ScaleParams& p) { p.histones = 0; }, 96, 2.0,
+     "atoms of the DNA alone; atoms a few pixels wide with SSAO"},
+};
+
+[[maybe_unused]] void PrintTo(const Feature& f, std::ostream* os) { *os << f.name; }
+
+class GlFeature : public ::testing::TestWithParam<Feature> {};
+
+TEST_P(GlFeature, MatchesWithinThresholds) {
+    const Feature& f = GetParam();
+    scale::ScaleParams p;
+    f.params(p);
+    expect_golden(render_at(f.scale, 0, p), f.name, f.max_diff, f.mean_diff, f.reason);
+}
+
+INSTANTIATE_TEST_SUITE_P(Features, GlFeature, ::testing::ValuesIn(kFeatures),
+                         [](const ::testing::TestParamInfo<Feature>& p) { return std::string(p.param.name); });
 
 TEST(GlRender, NucleusIsOneShapeOnWhite) {
     const render::Image img = render_at(0.0);
@@ -196,4 +246,121 @@ TEST(GlErrors, AreReportedByThePassThatCausedThem) {
     EXPECT_NO_THROW(render::check_gl("after"));  // the error was consumed
     EXPECT_THROW(render::Renderer(gl().context, {0, 10}), std::invalid_argument);
     EXPECT_THROW(render::shader_source("missing.frag"), render::GlError);
+}
+
+namespace {
+
+// Where a world point (nm) lands on screen, in pixels from the top left, and
+// how many pixels a length at that depth covers.
+struct Projected {
+    double x, y, px_per_nm;
+};
+Projected project(const frame::View& v, double wx, double wy, double wz) {
+    const double p[3] = {wx - v.origin[0], wy - v.origin[1], wz - v.origin[2]};
+    double c[3];
+    for (int i = 0; i < 3; ++i) c[i] = v.view[0 * 4 + i] * p[0] + v.view[1 * 4 + i] * p[1] + v.view[2 * 4 + i] * p[2];
+    const double z = -c[2];
+    const double sx = c[0] / (z * v.tan_half_x), sy = c[1] / (z * v.tan_half_y);
+    return {(sx * 0.5 + 0.5) * v.width, (0.5 - sy * 0.5) * v.height, v.height / (2 * z * v.tan_half_y)};
+}
+
+}  // namespace
+
+TEST(GlPick, IdsReadBackResolveToWhatCoversThePixelAtAllEightLevels) {
+    const auto& t = molecule::builtin_template();
+    const Genome& g = human();
+    for (int s = 0; s < 8; ++s) {
+        SCOPED_TRACE(s);
+        render_at(s);
+        const frame::Frame& f = gl().last;
+        // The first pixel along the middle row that holds something.
+        frame::PickResult r;
+        int x = kW / 2;
+        for (int dx = 0; dx < kW / 2 && !r.hit(); ++dx)
+            for (int sign : {1, -1})
+                if (!r.hit()) r = pick(x = kW / 2 + sign * dx, kH / 2);
+        ASSERT_TRUE(r.hit());
+        // What was picked covers that pixel: its sphere projected there.
+        double wx = 0, wy = 0, wz = 0, radius = 0;
+        if (r.what == frame::PickResult::What::Element) {
+            EXPECT_EQ(r.level, s < 4 ? static_cast<LevelId>(s) : LevelId::Nucleosome);
+            const Level& lv = g.level(r.level);
+            wx = lv.pos[r.element].x, wy = lv.pos[r.element].y, wz = lv.pos[r.element].z;
+            radius = lv.radius_of(r.element);
+        } else {
+            ASSERT_GE(s, 4);
+            EXPECT_EQ(r.what, s < 6 ? frame::PickResult::What::Nucleotide : frame::PickResult::What::Atom);
+            const frame::TemplateDraw& d = f.layers[static_cast<size_t>(r.layer)].templates.at(0);
+            const auto& rot = d.strand->rotations[r.element - d.strand->nucleosomes.begin];
+            const Vec3 local = r.atom != frame::kNoId ? (r.histone ? t.protein_atoms[r.atom - t.dna_atoms.size()].pos : t.dna_atoms[r.atom].pos)
+                                                      : t.nucleotides[r.nucleotide].pos;
+            const Vec3 c = g.level(LevelId::Nucleosome).pos[r.element];
+            wx = c.x + rot[0] * local.x + rot[1] * local.y + rot[2] * local.z;
+            wy = c.y + rot[3] * local.x + rot[4] * local.y + rot[5] * local.z;
+            wz = c.z + rot[6] * local.x + rot[7] * local.y + rot[8] * local.z;
+            radius = r.atom != frame::kNoId ? (r.histone ? t.protein_atoms[r.atom - t.dna_atoms.size()].radius : t.dna_atoms[r.atom].radius)
+                                            : t.nucleotides[r.nucleotide].radius;
+        }
+        const Projected p = project(f.view, wx, wy, wz);
+        const double d = std::hypot(p.x - (x + 0.5), p.y - (kH / 2 + 0.5));
+        EXPECT_LE(d, radius * p.px_per_nm * 1.1 + 1.5) << "picked " << r.element << " at " << p.x << "," << p.y;
+    }
+}
+
+TEST(GlRender, ResizeMakesANewViewport) {
+    render::Renderer r(gl().context, {64, 48});
+    scale::ScaleParams p;
+    const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
+    const auto plan = plan::build_plan(human(), 1.0, 0, focus, p);
+    frame::FrameCache cache;
+    r.draw(frame::build_frame(human(), plan, p, gl().assets, {64, 48}, cache));
+    EXPECT_EQ(r.read_image().width, 64);
+    r.resize({90, 160});
+    EXPECT_EQ(r.width(), 90);
+    // A frame made for another viewport is refused.
+    EXPECT_THROW(r.draw(frame::build_frame(human(), plan, p, gl().assets, {64, 48}, cache)), std::invalid_argument);
+    r.draw(frame::build_frame(human(), plan, p, gl().assets, {90, 160}, cache));
+    const render::Image img = r.read_image();
+    EXPECT_EQ(img.width, 90);
+    EXPECT_EQ(img.height, 160);
+    size_t coloured = 0;
+    for (size_t i = 0; i < img.rgba.size(); i += 4) coloured += img.rgba[i] != 255 || img.rgba[i + 1] != 255;
+    EXPECT_GT(coloured, img.rgba.size() / 4 / 10);  // the loci fill the tall view
+}
+
+TEST(GlRender, GpuCopiesOfUnusedScopesAreFreed) {
+    render::Renderer r(gl().context, {64, 36});
+    scale::ScaleParams p;
+    const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
+    frame::FrameCache cache;
+    auto draw_at = [&](double s) { r.draw(frame::build_frame(human(), plan::build_plan(human(), s, 0, focus, p), p, gl().assets, {64, 36}, cache)); };
+    draw_at(1.0);  // every locus
+    const size_t loci = r.gpu_stats().bytes;
+    EXPECT_GE(loci, human().levels[1].size() * sizeof(frame::SphereInstance));
+    for (uint64_t i = 0; i <= render::kIdleFrames; ++i) draw_at(3.0);  // the nucleosomes of chr7 only
+    const Range chr7 = descendants(human(), LevelId::Chromosome, focus.chromosome, LevelId::Nucleosome);
+    EXPECT_EQ(r.gpu_stats().entries, 1u);
+    EXPECT_EQ(r.gpu_stats().bytes, chr7.size() * sizeof(frame::SphereInstance));
+}
+
+TEST(GlEs, Gles30DrawsTheSameFrames) {
+    // The same shader files with the #version 300 es prologue, on an ES 3.0
+    // context: the nucleus and the atoms match the desktop goldens.
+    render::HeadlessContext es(render::GlApi::Gles30);
+    render::Renderer r(es, {kW, kH});
+    scale::ScaleParams p;
+    const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
+    frame::FrameCache cache;
+    frame::Assets assets{&molecule::builtin_template(), nullptr};
+    EXPECT_NE(r.gl_description().find("OpenGL ES"), std::string::npos) << r.gl_description();
+    for (const Golden& gd : kGoldens) {
+        if (std::string(gd.name) != "nucleus" && std::string(gd.name) != "fibers" && std::string(gd.name) != "atoms") continue;
+        const frame::Frame f = frame::build_frame(human(), plan::build_plan(human(), gd.scale, 0, focus, p), p, assets, {kW, kH}, cache);
+        r.draw(f);
+        expect_golden(r.read_image(), gd.name, gd.max_diff, gd.mean_diff, gd.reason);
+        if (gd.scale < 7) {  // (the atoms level's centre can be empty: the focus is a fiber's centroid)
+            const frame::PickResult hit = frame::resolve_pick(human(), f, r.pixel_ids(kW / 2, kH / 2));
+            EXPECT_TRUE(hit.hit()) << gd.name;
+        }
+    }
 }
