@@ -16,38 +16,15 @@
 #include "core/plan/plan.hpp"
 #include "core/plan/plan_json.hpp"
 #include "core/synth/generator.hpp"
-#include "builtin.hpp"
+#include "options.hpp"
 #include "progress.hpp"
 #include "render/renderer.hpp"
 
 namespace st::cli {
 namespace {
 
-// The genome to show: a file, or the built-in genome (cached).
-struct Source {
-    std::string file;
-    std::string preset = "human";
-    uint64_t seed = 1;
-};
-
-Genome load_source(const Source& s) {
-    if (!s.file.empty()) {
-        io::ImportReport report;
-        Genome g = io::load_genome(s.file, std::nullopt, {}, report);
-        for (const auto& n : report.notes) spdlog::info("{}", n);
-        return g;
-    }
-    synth::GeneratorOptions o;
-    if (!synth::apply_preset(s.preset, o)) throw CLI::ValidationError("--preset", "unknown preset '" + s.preset + "'");
-    o.seed = s.seed;
-    std::vector<std::string> notes;
-    Genome g = builtin_genome(o, notes);
-    for (const auto& n : notes) spdlog::info("{}", n);
-    return g;
-}
-
 struct ViewOpts {
-    Source source;
+    GenomeOptions source;  // the genome to show: a file, or the built-in genome (cached)
     std::string template_file;
     std::string fasta_file;
     std::string focus;
@@ -56,9 +33,7 @@ struct ViewOpts {
 };
 
 void add_view_options(CLI::App* c, ViewOpts& v) {
-    c->add_option("GENOME", v.source.file, "genome file (.stg, .gss, .3dg); none: the built-in genome");
-    c->add_option("--preset", v.source.preset, "built-in genome preset when no GENOME is given")->capture_default_str();
-    c->add_option("--seed", v.source.seed, "built-in genome seed")->capture_default_str();
+    add_genome_options(c, v.source, GenomeUse::FileOrBuiltin);
     c->add_option("--template", v.template_file, "nucleosome structure (PDB or mmCIF) placed at every nucleosome; default: PDB 1AOI");
     c->add_option("--fasta", v.fasta_file, "reference FASTA (indexed with faidx) for the nucleotide letters; default: the template's sequence");
     c->add_option("--focus", v.focus, "focus chromosome or position: chr7, chr7:55000000, chr7#1 (second copy)");
