@@ -40,7 +40,7 @@ Genome load_genome(const std::string& path, std::optional<Format> format, const 
         else format = format_from_extension(path);
     }
     if (!format)
-        throw InputError(path, 0, "unknown format: use a .stg, .gss or .3dg extension, or --from");
+        throw InputError(path, 0, "unknown format: use a .stg, .gss or .3dg extension, or --format");
     switch (*format) {
         case Format::Native: return read_native(path);
         case Format::Gss: return read_gss(path, o.import, report);

@@ -28,7 +28,7 @@ void apply_physical_scale(Genome& g, const ImportOptions& o, ImportReport& repor
         scale = rmax > 0 ? 0.5 * o.nucleus_diameter_nm / rmax : 1.0;
         report.notes.push_back(fmt::format(
             "{}: no physical scale given; fitted the structure to a {:.0f} nm nucleus ({:.4g} nm per unit; "
-            "set it with --scale)",
+            "set it with --nm-per-unit)",
             file, o.nucleus_diameter_nm, scale));
     }
     const auto s = static_cast<float>(scale);
