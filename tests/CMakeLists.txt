@@ -35,6 +35,7 @@ if(ST_RENDER)
 endif()
 if(ST_RENDER)
   add_test(NAME gl.cli_render
-    COMMAND ${CMAKE_COMMAND} -E env ST_BIN=$<TARGET_FILE:scaletrotter> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_render_test.sh)
+    COMMAND ${CMAKE_COMMAND} -E env ST_BIN=$<TARGET_FILE:scaletrotter> ST_STRUCTURES=${PROJECT_SOURCE_DIR}/data/structures
+            bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_render_test.sh)
   set_tests_properties(gl.cli_render PROPERTIES LABELS gl TIMEOUT 600)
 endif()

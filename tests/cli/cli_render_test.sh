@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # plan / render / tour from the command line (label gl: needs EGL).
 set -u
-bin=${ST_BIN:?}
+bin=${ST_BIN:?}; structures=${ST_STRUCTURES:?}
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 export XDG_CACHE_HOME=$tmp/cache
 pass=0; fail=0
@@ -22,6 +22,10 @@ check bad-focus 1 "$bin" plan --preset mini --focus chrZ
 check bad-size 2 "$bin" render --preset mini --size 10x10 -o "$tmp/x.png"
 check render 0 "$bin" render --preset mini --scale chromosome --size 320x180 -o "$tmp/still.png"
 expect_eq png-magic "$(head -c 4 "$tmp/still.png" | tail -c 3)" PNG
+# An imported cell with the shared import options, as info takes them.
+check render-cell 0 "$bin" render "$structures/gm12878_cell1_chr1-9.3dg" --nm-per-unit 1000 --assembly hg19 --scale chromosome --size 160x90 -o "$tmp/cell.png"
+expect_eq render-cell-scale "$(grep -c '1000 nm per unit, as given' "$tmp/err")" 1
+expect_eq render-cell-png "$(head -c 4 "$tmp/cell.png" | tail -c 3)" PNG
 check tour-png 0 "$bin" tour --preset mini --seconds 0.3 --fps 10 --size 160x90 -o "$tmp/frames"
 expect_eq frames "$(ls "$tmp/frames" | wc -l)" 3
 if command -v ffmpeg >/dev/null; then

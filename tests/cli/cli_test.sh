@@ -14,6 +14,9 @@ check() {  # name expected_status command...
 expect_text() {  # name file text
   if grep -qF -- "$3" "$2"; then pass=$((pass+1)); else fail=$((fail+1)); echo "FAIL $1: '$3' not in output:"; head -20 "$2"; fi
 }
+expect_help_default() {  # name file option default: the option's line in --help shows its default
+  if grep -E -- "^ *(-[a-z], *)?$3( |,)" "$2" | grep -qF -- "$4"; then pass=$((pass+1)); else fail=$((fail+1)); echo "FAIL $1: no '$3 ... $4' line in:"; head -60 "$2"; fi
+}
 expect_eq() {  # name got want
   if [ "$2" = "$3" ]; then pass=$((pass+1)); else fail=$((fail+1)); echo "FAIL $1: got '$2', expected '$3'"; fi
 }
@@ -40,7 +43,7 @@ expect_eq levels "$(jq -r '[.levels[].name] | join(",")' "$tmp/out")" "chromosom
 expect_eq chr1-copies "$(jq -r '[.chromosomes[] | select(.name=="chr1") | .copy] | join(",")' "$tmp/out")" "maternal,paternal"
 nuc=$(jq '.levels[3].count' "$tmp/out")
 check convert-gss 0 "$bin" convert "$tmp/mini.stg" "$tmp/mini.gss"
-check info-gss 0 "$bin" info "$tmp/mini.gss" --json --scale 1
+check info-gss 0 "$bin" info "$tmp/mini.gss" --json --nm-per-unit 1
 expect_eq gss-nucleosomes "$(jq '.levels[3].count' "$tmp/out")" "$nuc"
 expect_eq gss-bp "$(jq '[.chromosomes[].bp_covered] | add' "$tmp/out")" "$("$bin" info "$tmp/mini.stg" --json | jq '[.chromosomes[].bp_covered] | add')"
 check convert-3dg 0 "$bin" convert "$tmp/mini.stg" "$tmp/mini.3dg"
@@ -63,6 +66,66 @@ expect_text builtin-cached "$tmp/err" "loaded from cache"
 printf 'garbage' > "$(ls "$XDG_CACHE_HOME"/scaletrotter/*.stg | head -1)"
 check builtin-corrupt 0 "$bin" info --preset mini
 expect_text builtin-regenerated "$tmp/err" "regenerating"
+
+# One option vocabulary: every command that takes a genome lists the same
+# options, with their defaults, in --help.
+builtin_opts="--preset:human --seed:1 --threads:0"
+import_opts="--format:auto --nm-per-unit:0 --nucleus-diameter:6000 --assembly --bin-size:0"
+for c in generate info convert plan render tour; do
+  check "help-$c" 0 "$bin" $c --help
+  case $c in generate) opts=$builtin_opts ;; convert) opts=$import_opts ;; *) opts="$builtin_opts $import_opts" ;; esac
+  for o in $opts; do
+    name=${o%%:*}; default=${o#*:}
+    if [ "$default" = "$o" ]; then expect_text "help-$c$name" "$tmp/out" "$name"
+    else expect_help_default "help-$c$name" "$tmp/out" "$name" "=$default"; fi
+  done
+done
+for c in generate convert; do
+  check "help-$c-output-format" 0 "$bin" $c --help; expect_help_default "help-$c--output-format" "$tmp/out" --output-format "=auto"
+done
+
+# An imported cell with its physical scale, the same for info and plan.
+cell=$structures/gm12878_cell1_chr1-9.3dg
+check plan-cell 0 "$bin" plan "$cell" --nm-per-unit 1000 --assembly hg19 --json
+p1000=$(jq -c .focus.point_nm "$tmp/out")
+check plan-cell-2000 0 "$bin" plan "$cell" --nm-per-unit 2000 --assembly hg19 --json
+p2000=$(jq -c .focus.point_nm "$tmp/out")
+expect_eq plan-scales-coordinates "$(jq -n --argjson a "$p1000" --argjson b "$p2000" '[range(3) | (($b[.] - 2 * $a[.]) | fabs) <= 1e-4 * ($a[.] | fabs) + 1e-3] | all')" true
+check plan-cell-fit 0 "$bin" plan "$cell" --assembly hg19 --json
+expect_text plan-cell-fit-note "$tmp/err" "fitted the structure to a 6000 nm nucleus"
+if [ "$(jq -c .focus.point_nm "$tmp/out")" != "$p1000" ]; then pass=$((pass+1)); else fail=$((fail+1)); echo "FAIL plan-cell-fit: --nm-per-unit changed nothing"; fi
+check info-cell-1000 0 "$bin" info "$cell" --nm-per-unit 1000 --assembly hg19 --json
+expect_eq info-cell-assembly "$(jq -r .assembly "$tmp/out")" hg19
+expect_text info-cell-note "$tmp/out" "1000 nm per unit, as given"
+expect_eq plan-point-in-info-box "$(jq --argjson p "$p1000" '[range(3) as $i | .bounding_box_nm.min[$i] <= $p[$i] and $p[$i] <= .bounding_box_nm.max[$i]] | all' "$tmp/out")" true
+check info-format 0 "$bin" info "$cell" --format 3dg --json
+expect_eq info-format-loci "$(jq '.levels[1].count' "$tmp/out")" "$(wc -l < "$cell")"
+check info-bad-format 2 "$bin" info "$cell" --format pdb
+expect_text info-bad-format-msg "$tmp/err" "unknown format 'pdb'"
+check bad-nm-per-unit 2 "$bin" info "$cell" --nm-per-unit ten
+expect_text bad-nm-per-unit-msg "$tmp/err" "--nm-per-unit: 'ten' is not a number"
+check bad-nm-per-unit-plan 2 "$bin" plan "$cell" --nm-per-unit ten
+check negative-nm-per-unit 2 "$bin" render "$cell" --nm-per-unit -5 -o "$tmp/x.png"
+check import-needs-file 2 "$bin" plan --preset mini --nm-per-unit 1000
+expect_text import-needs-file-msg "$tmp/err" "--nm-per-unit requires GENOME"
+check preset-with-file 2 "$bin" info "$cell" --preset mini
+check threads 0 "$bin" info --preset mini --threads 1 --no-cache --json
+expect_eq threads-chroms "$(jq '.chromosomes | length' "$tmp/out")" 46
+
+# The old names are usage errors that name the new ones.
+check info-from 2 "$bin" info "$cell" --from 3dg
+expect_text info-from-msg "$tmp/err" "--format"
+check convert-from 2 "$bin" convert "$tmp/mini.stg" "$tmp/y.gss" --from native
+expect_text convert-from-msg "$tmp/err" "--format"
+check info-old-scale 2 "$bin" info "$cell" --scale 1000
+expect_text info-old-scale-msg "$tmp/err" "--nm-per-unit"
+check convert-to 2 "$bin" convert "$tmp/mini.stg" "$tmp/y.out" --to gss
+expect_text convert-to-msg "$tmp/err" "--output-format"
+check generate-to 2 "$bin" generate --preset mini -o "$tmp/y.out" --to gss
+expect_text generate-to-msg "$tmp/err" "--output-format"
+check convert-output-format 0 "$bin" convert "$tmp/mini.stg" "$tmp/mini.out" --output-format gss
+check info-converted 0 "$bin" info "$tmp/mini.out" --format gss --nm-per-unit 1 --json
+expect_eq converted-nucleosomes "$(jq '.levels[3].count' "$tmp/out")" "$nuc"
 
 echo "cli: $pass passed, $fail failed"
 [ "$fail" = 0 ]
