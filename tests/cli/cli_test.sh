@@ -127,5 +127,18 @@ check convert-output-format 0 "$bin" convert "$tmp/mini.stg" "$tmp/mini.out" --o
 check info-converted 0 "$bin" info "$tmp/mini.out" --format gss --nm-per-unit 1 --json
 expect_eq converted-nucleosomes "$(jq '.levels[3].count' "$tmp/out")" "$nuc"
 
+# The frame: what the renderer is given, without GL.
+check frame-atoms 0 "$bin" frame --preset mini --scale atoms --focus chr7 --size 320x180 --json
+expect_eq frame-atoms-one-layer "$(jq '.layers | length' "$tmp/out")" 1
+expect_eq frame-atoms-template "$(jq '.layers[0].template' "$tmp/out")" true
+expect_eq frame-atoms-visible "$(jq '.layers[0].templates[0].visible_nucleosomes | length > 0' "$tmp/out")" true
+expect_eq frame-atoms-viewport "$(jq -c '.view.viewport' "$tmp/out")" "[320,180]"
+check frame-embedding 0 "$bin" frame --preset mini --scale 0.5 --json
+expect_eq frame-embedding-mask "$(jq '.layers[1].masked_by' "$tmp/out")" 0
+expect_eq frame-embedding-runs "$(jq '.layers[1].spheres[0].instances == ([.layers[1].spheres[0].runs[] | .[1] - .[0]] | add)' "$tmp/out")" true
+check frame-cell 0 "$bin" frame "$cell" --nm-per-unit 1000 --assembly hg19 --scale chromosome --json
+expect_eq frame-cell-palette "$(jq '.theme.palette | length' "$tmp/out")" 18
+check frame-bad-size 2 "$bin" frame --preset mini --size 0x0
+
 echo "cli: $pass passed, $fail failed"
 [ "$fail" = 0 ]
