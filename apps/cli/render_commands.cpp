@@ -1,12 +1,16 @@
 // plan / render / tour. Thin: options in, core and renderer calls, files out.
 #include "render_commands.hpp"
 
+#include <algorithm>
+#include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include "core/io/formats.hpp"
@@ -114,31 +118,110 @@ void add_plan(CLI::App& app, Action& action) {
     });
 }
 
+// Timing of `render --repeat N`: median, minimum and maximum of N frames
+// (frame layer + draw + read-back) after one warm-up, and each pass's median
+// from N more frames timed pass by pass (glFinish after each).
+struct RepeatTimes {
+    std::vector<double> frame_ms, build_ms;
+    std::vector<std::array<double, 5>> pass_ms;
+};
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+RepeatTimes time_frames(Scene& scene, const plan::RenderPlan& p, const scale::ScaleParams& params, int n) {
+    RepeatTimes t;
+    using clock = std::chrono::steady_clock;
+    auto ms = [](clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); };
+    for (int i = 0; i < n; ++i) {
+        const auto a = clock::now();
+        scene.draw(p, params);
+        scene.renderer().read_image();  // the read-back waits for the frame
+        t.frame_ms.push_back(ms(clock::now() - a));
+        t.build_ms.push_back(ms(scene.last_build()));
+    }
+    scene.renderer().set_profiling(true);
+    for (int i = 0; i < n; ++i) {
+        const auto stats = scene.draw(p, params);
+        scene.renderer().read_image();
+        t.pass_ms.push_back({stats.pass_ms[0], stats.pass_ms[1], stats.pass_ms[2], stats.pass_ms[3], stats.pass_ms[4]});
+    }
+    scene.renderer().set_profiling(false);
+    return t;
+}
+
+void print_times(const RepeatTimes& t, const plan::RenderPlan& p, int w, int h, uint64_t spheres, bool json) {
+    static const char* kPasses[5] = {"spheres", "ssao", "composite", "outline", "other"};
+    std::array<double, 5> pass{};
+    for (int k = 0; k < 5; ++k) {
+        std::vector<double> v;
+        for (const auto& f : t.pass_ms) v.push_back(f[static_cast<size_t>(k)]);
+        pass[static_cast<size_t>(k)] = median(v);
+    }
+    double pass_sum = 0;
+    for (double x : pass) pass_sum += x;
+    const double med = median(t.frame_ms);
+    const double lo = *std::min_element(t.frame_ms.begin(), t.frame_ms.end());
+    const double hi = *std::max_element(t.frame_ms.begin(), t.frame_ms.end());
+    if (json) {
+        nlohmann::json j = {{"scale", p.scale}, {"level", std::string(scale::info(p.level).name)}, {"width", w}, {"height", h},
+                            {"frames", t.frame_ms.size()}, {"spheres", spheres}, {"median_ms", med}, {"min_ms", lo},
+                            {"max_ms", hi}, {"frame_layer_median_ms", median(t.build_ms)}, {"frame_ms", t.frame_ms}};
+        for (int k = 0; k < 5; ++k) {
+            j["passes"][kPasses[k]] = {{"median_ms", pass[static_cast<size_t>(k)]},
+                                       {"share", pass_sum > 0 ? pass[static_cast<size_t>(k)] / pass_sum : 0}};
+        }
+        std::cout << j.dump(2) << "\n";
+        return;
+    }
+    std::cout << fmt::format("{} frames of {}x{} at scale {:.2f} ({}), {} spheres: median {:.1f} ms, min {:.1f}, max {:.1f} "
+                             "(frame layer {:.2f} ms)\n",
+                             t.frame_ms.size(), w, h, p.scale, scale::info(p.level).name, spheres, med, lo, hi, median(t.build_ms));
+    for (int k = 0; k < 5; ++k)
+        std::cout << fmt::format("  {:<10} {:7.1f} ms  {:5.1f}%\n", kPasses[k], pass[static_cast<size_t>(k)],
+                                 pass_sum > 0 ? 100 * pass[static_cast<size_t>(k)] / pass_sum : 0.0);
+}
+
 void add_render(CLI::App& app, Action& action) {
     auto* c = app.add_subcommand("render", "render a still at any point of the journey to a PNG");
     auto v = std::make_shared<ViewOpts>();
     auto scale_text = std::make_shared<std::string>("nucleus");
     auto size = std::make_shared<std::string>("1920x1080");
     auto out = std::make_shared<std::string>();
+    auto repeat = std::make_shared<int>(0);
+    auto json = std::make_shared<bool>(false);
     add_view_options(c, *v);
     c->add_option("--scale", *scale_text, "scale: 0..7 or a level name")->capture_default_str();
     c->add_option("--size", *size, "image size WIDTHxHEIGHT")->capture_default_str();
-    c->add_option("-o,--output", *out, "output PNG")->required();
-    c->callback([&action, v, scale_text, size, out] {
+    c->add_option("-o,--output", *out, "output PNG (optional with --repeat)");
+    c->add_option("--repeat", *repeat, "render the frame N times after a warm-up and print the median, minimum and maximum "
+                                       "frame time and each pass's share")
+        ->check(CLI::Range(1, 100000));
+    c->add_flag("--json", *json, "with --repeat: print the times as JSON");
+    c->callback([&action, v, scale_text, size, out, repeat, json] {
         check_params(v->params);
+        if (out->empty() && *repeat == 0) throw CLI::RequiredError("--output (or --repeat N)");
+        if (*json && *repeat == 0) throw CLI::ValidationError("--json", "needs --repeat N");
         const double s = parse_scale(*scale_text);
         int w = 0, h = 0;
         parse_size(*size, w, h);
-        action = [v, s, w, h, out] {
+        action = [v, s, w, h, out, repeat, json] {
             const Genome g = load_source(v->source);
             const auto p = plan::build_plan(g, s, v->offset, focus_for(g, *v), v->params);
             Scene scene(g, v->template_file, v->fasta_file, w, h);
             const auto stats = scene.draw(p, v->params);
             for (const auto& n : scene.last_frame().notes) spdlog::warn("{}", n);
             const auto img = scene.renderer().read_image();
-            io::write_png(*out, img.width, img.height, img.rgba);
-            spdlog::info("wrote {} ({}x{}, scale {:.2f} = {}, {} spheres)", *out, w, h, p.scale, scale::info(p.level).name,
-                         stats.spheres);
+            if (!out->empty()) {
+                io::write_png(*out, img.width, img.height, img.rgba);
+                spdlog::info("wrote {} ({}x{}, scale {:.2f} = {}, {} spheres)", *out, w, h, p.scale, scale::info(p.level).name,
+                             stats.spheres);
+            }
+            if (*repeat > 0) print_times(time_frames(scene, p, v->params, *repeat), p, w, h, stats.spheres, *json);
             return 0;
         };
     });

@@ -41,15 +41,18 @@ Scene::Scene(const Genome& g, const std::string& template_file, const std::strin
         sequence_ = std::make_unique<FastaSequence>(*fasta_);
         assets_.sequence = sequence_.get();
     }
-    if (std::getenv("ST_RENDER_PROFILE")) renderer_.set_profiling(true);
+    profile_env_ = std::getenv("ST_RENDER_PROFILE") != nullptr;
+    if (profile_env_) renderer_.set_profiling(true);
 }
 
 Scene::~Scene() = default;
 
 render::FrameStats Scene::draw(const plan::RenderPlan& p, const scale::ScaleParams& params) {
+    const auto t0 = std::chrono::steady_clock::now();
     frame_ = frame::build_frame(genome_, p, params, assets_, {renderer_.width(), renderer_.height()}, cache_);
+    build_ = std::chrono::steady_clock::now() - t0;
     auto stats = renderer_.draw(frame_);
-    if (std::getenv("ST_RENDER_PROFILE"))
+    if (profile_env_)
         spdlog::info("passes: spheres {:.1f} ms, SSAO {:.1f} ms, composite {:.1f} ms, outline {:.1f} ms, rest {:.1f} ms",
                      stats.pass_ms[0], stats.pass_ms[1], stats.pass_ms[2], stats.pass_ms[3], stats.pass_ms[4]);
     return stats;

@@ -3,6 +3,7 @@
 // sequence). One frame = build_frame (core) + Renderer::draw.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -26,6 +27,8 @@ public:
     render::FrameStats draw(const plan::RenderPlan& p, const scale::ScaleParams& params);
     render::Renderer& renderer() { return renderer_; }
     const frame::Frame& last_frame() const { return frame_; }
+    // Time the frame layer took for the last frame.
+    std::chrono::steady_clock::duration last_build() const { return build_; }
 
 private:
     const Genome& genome_;
@@ -37,6 +40,8 @@ private:
     frame::FrameCache cache_;
     frame::Assets assets_;
     frame::Frame frame_;
+    std::chrono::steady_clock::duration build_{};
+    bool profile_env_ = false;  // ST_RENDER_PROFILE=1: print each frame's passes
 };
 
 // llvmpipe is fastest with one thread per core on these machines; set

@@ -33,5 +33,15 @@ if command -v ffmpeg >/dev/null; then
   expect_eq mp4-frames "$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$tmp/t.mp4")" 5
   check odd-size 2 "$bin" tour --preset mini --size 161x90 -o "$tmp/t2.mp4"
 fi
+# Frame times for anyone's machine: --repeat N (text, or --json for scripts).
+check repeat-json 0 "$bin" render --preset mini --scale chromosome --size 160x90 --repeat 3 --json
+expect_eq repeat-frames "$(jq '.frames' "$tmp/out")" 3
+expect_eq repeat-order "$(jq '.min_ms <= .median_ms and .median_ms <= .max_ms and .min_ms > 0' "$tmp/out")" true
+expect_eq repeat-shares "$(jq '[.passes[].share] | add | . > 0.99 and . < 1.01' "$tmp/out")" true
+check repeat-text 0 "$bin" render --preset mini --scale 0 --size 160x90 --repeat 2
+expect_text repeat-text-median "$tmp/out" "median"
+check repeat-json-needs-repeat 2 "$bin" render --preset mini --size 160x90 --json -o "$tmp/x.png"
+check render-needs-output 2 "$bin" render --preset mini --size 160x90
+
 echo "cli render: $pass passed, $fail failed"
 [ "$fail" = 0 ]
