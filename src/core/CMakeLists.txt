@@ -28,6 +28,7 @@ add_library(st_core STATIC
   synth/hilbert.cpp
   synth/territories.cpp
   synth/generator.cpp
+  analysis/genome_stats.cpp
   scale/params.cpp
   scale/semantic.cpp
   plan/build_plan.cpp
