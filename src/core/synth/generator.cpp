@@ -64,7 +64,10 @@ bool apply_preset(const std::string& name, GeneratorOptions& o) {
 std::string options_key(const GeneratorOptions& o) {
     std::string only;
     for (const auto& s : o.only) only += s + ",";
-    return fmt::format("k{}-o{}-ls{}-f{}-bp{}-npf{}-fpl{}-d{}-fill{}-r{}-s{}", static_cast<int>(o.karyotype),
+    // The leading generator version changes whenever the same options make a
+    // different genome, so that caches of an older generator are not reused
+    // (g2: domain mixing and flattened gene-poor territories, issue 8).
+    return fmt::format("g2-k{}-o{}-ls{}-f{}-bp{}-npf{}-fpl{}-d{}-fill{}-r{}-s{}", static_cast<int>(o.karyotype),
                        only, o.length_scale, static_cast<int>(o.finest), o.bp_per_nucleosome,
                        o.nucleosomes_per_fiber, o.fibers_per_locus, o.nucleus_diameter_nm,
                        o.territory_fill, o.nucleosome_radius_nm, o.seed);
@@ -111,6 +114,64 @@ struct Warp {
         z += d[2];
     }
 };
+
+// Domain mixing along the chain: a random displacement that is a smooth
+// function of the position on the chain (random offsets at knots every
+// `knot_bp`, smoothstep in between), at two scales: loop/TAD-sized 100 kb
+// and compartment-sized 1 Mb. The Hilbert curve alone keeps every run of the
+// chain in its own box, so only the surfaces of boxes touch and P(s) falls
+// as s^-1.3 at 100 kb resolution; displacing the boxes against each other
+// by a fraction of their own size makes them interpenetrate, which brings
+// P(s) to the s^-1.1 of Hi-C (Lieberman-Aiden 2009). Consecutive elements
+// move together (a knot interval is hundreds of nucleosomes), so the chain
+// stays continuous and every run stays compact.
+struct ChainNoise {
+    struct Octave {
+        double per = 1;  // finest elements per knot interval
+        std::vector<double> k;  // 3 per knot, ball units
+    };
+    std::vector<Octave> oct;
+    // Octaves of (knot_bp, amplitude relative to the size of a ball of that
+    // much chain at the nucleus's density).
+    static constexpr double kOctaves[][2] = {{100e3, 0.5}, {1e6, 0.35}};
+
+    ChainNoise(Rng& rng, uint64_t n, double bp_per_elem, double v_elem, double radius) {
+        for (const auto& ko : kOctaves) {
+            Octave o;
+            o.per = ko[0] / bp_per_elem;
+            const double amp = ko[1] * std::cbrt(o.per * v_elem) / radius;
+            const auto knots = static_cast<size_t>(static_cast<double>(n) / o.per) + 2;
+            o.k.resize(3 * knots);
+            for (double& v : o.k) v = rng.uniform(-amp, amp);
+            oct.push_back(std::move(o));
+        }
+    }
+    void apply(uint64_t i, double& x, double& y, double& z) const {
+        for (const Octave& o : oct) {
+            const double t = static_cast<double>(i) / o.per;
+            const auto k = static_cast<size_t>(t);
+            const double f = t - static_cast<double>(k), w = f * f * (3 - 2 * f);
+            const double* a = &o.k[3 * k];
+            x += a[0] + w * (a[3] - a[0]);
+            y += a[1] + w * (a[4] - a[1]);
+            z += a[2] + w * (a[5] - a[2]);
+        }
+    }
+};
+
+// Gene-poor territories are flattened against the nuclear periphery (as
+// lamina-associated heterochromatin is): the part of the ball facing the
+// centre is squeezed toward the outer surface along the radial direction u,
+// to depth fraction q of the diameter. The lens stays inside the original
+// ball, so no territory overlaps a neighbour it did not overlap before, but
+// the territory's chromatin lies farther out: the mean radius of a large
+// gene-poor territory pressed on the wall then exceeds that of a smaller
+// gene-medium one, which a sphere cannot do (its centre is at most R - r).
+constexpr double kFlattenFrom = 0.3;   // radial rank (0 densest .. 1 poorest) where flattening starts
+constexpr double kFlattenMin = 0.7;    // q of the most gene-poor territory
+double flattening(double radial_rank) {
+    return 1 - (1 - kFlattenMin) * std::clamp((radial_rank - kFlattenFrom) / (1 - kFlattenFrom), 0.0, 1.0);
+}
 
 // Cube [-1,1]^3 to unit ball, with low volume distortion (elliptical grid map).
 void cube_to_ball(double& x, double& y, double& z) {
@@ -252,6 +313,17 @@ Genome generate(const GeneratorOptions& o, const Progress& progress) {
             const double spacing = std::cbrt(v_elem);
             const double jitter = 0.2 * spacing / radius;
             const uint64_t n = p.count[finest];
+            const ChainNoise mix(rng, n, static_cast<double>(bp[finest]), v_elem, radius);
+            const double flat = flattening(tin[c].radial_rank);
+            double ux = centre[c].x, uy = centre[c].y, uz = centre[c].z;
+            if (const double cn = std::sqrt(ux * ux + uy * uy + uz * uz); cn > 0) {
+                ux /= cn;
+                uy /= cn;
+                uz /= cn;
+            } else {
+                ux = 1;
+                uy = uz = 0;
+            }
             pts.resize(n);
             hilbert_fill(n, pts.data());
             Level& fl = g.levels[finest];
@@ -260,12 +332,18 @@ Genome generate(const GeneratorOptions& o, const Progress& progress) {
                 double x = 2 * pts[i].x - 1, y = 2 * pts[i].y - 1, z = 2 * pts[i].z - 1;
                 cube_to_ball(x, y, z);
                 warp.apply(x, y, z);
+                mix.apply(i, x, y, z);
                 x += rng.uniform(-jitter, jitter);
                 y += rng.uniform(-jitter, jitter);
                 z += rng.uniform(-jitter, jitter);
-                const double wx = rot.m[0][0] * x + rot.m[0][1] * y + rot.m[0][2] * z;
-                const double wy = rot.m[1][0] * x + rot.m[1][1] * y + rot.m[1][2] * z;
-                const double wz = rot.m[2][0] * x + rot.m[2][1] * y + rot.m[2][2] * z;
+                double wx = rot.m[0][0] * x + rot.m[0][1] * y + rot.m[0][2] * z;
+                double wy = rot.m[1][0] * x + rot.m[1][1] * y + rot.m[1][2] * z;
+                double wz = rot.m[2][0] * x + rot.m[2][1] * y + rot.m[2][2] * z;
+                // Flatten toward the outer surface: radial coordinate a -> q a + (1 - q).
+                const double shift = (1 - flat) * (1 - (wx * ux + wy * uy + wz * uz));
+                wx += shift * ux;
+                wy += shift * uy;
+                wz += shift * uz;
                 const uint64_t gi = p.offset[finest] + i;
                 double px = centre[c].x + radius * wx, py = centre[c].y + radius * wy, pz = centre[c].z + radius * wz;
                 // Keep every sphere inside the nucleus.

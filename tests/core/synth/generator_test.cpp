@@ -160,6 +160,19 @@ TEST(Generator, DeterministicForASeed) {
     EXPECT_NE(0, std::memcmp(pa.data(), pc.data(), pa.size() * sizeof(Vec3)));
 }
 
+TEST(Generator, SameGenomeForAnyThreadCount) {
+    GeneratorOptions o;
+    ASSERT_TRUE(synth::apply_preset("mini", o));
+    o.threads = 1;
+    const Genome a = synth::generate(o);
+    o.threads = 3;
+    const Genome b = synth::generate(o);
+    for (int k = 0; k < a.level_count; ++k) {
+        ASSERT_EQ(a.levels[k].pos.size(), b.levels[k].pos.size());
+        EXPECT_EQ(0, std::memcmp(a.levels[k].pos.data(), b.levels[k].pos.data(), a.levels[k].pos.size() * sizeof(Vec3)));
+    }
+}
+
 TEST(Generator, ContactProbabilityFallsAsInverseGenomicDistance) {
     // Hi-C of real nuclei (and the fractal globule): P(s) ~ s^-1 for 0.5-7 Mb.
     const Genome& g = coarse();
