@@ -47,7 +47,7 @@ uint64_t template_key(const molecule::NucleosomeTemplate& t) {
                       bits(a.x), bits(a.y), bits(a.z), bits(t.radius)});
 }
 
-InstanceBlock make_block(const Genome& g, LevelId l, Range r, uint64_t key) {
+InstanceBlock make_block(const Genome& g, LevelId l, Range r, bool by_loci, uint64_t key) {
     InstanceBlock b;
     b.key = key;
     b.level = l;
@@ -57,7 +57,7 @@ InstanceBlock make_block(const Genome& g, LevelId l, Range r, uint64_t key) {
     for (uint32_t i = r.begin; i < r.end; ++i) {
         const Vec3 p = lv.pos[i];
         b.items[i - r.begin] = {p.x, p.y, p.z, lv.radius_of(i), l == LevelId::Chromosome ? i : lv.parent[i],
-                                chromosome_of(g, l, i)};
+                                palette_index(g, l, i, by_loci)};
     }
     return b;
 }
@@ -113,7 +113,7 @@ std::vector<uint8_t> strand_bases(const Genome& g, Range r, const TemplateTables
 }
 
 StrandData make_strand(const Genome& g, Range r, const molecule::NucleosomeTemplate& t, const TemplateTables& tables,
-                       const SequenceSource* seq, uint64_t key) {
+                       const SequenceSource* seq, bool by_loci, uint64_t key) {
     StrandData s;
     s.key = key;
     s.nucleosomes = r;
@@ -128,7 +128,7 @@ StrandData make_strand(const Genome& g, Range r, const molecule::NucleosomeTempl
     s.links.key = cache_key({key, 0x4c494e4bull});  // "LINK"
     s.links.level = LevelId::Nucleosome;
     for (const auto& l : molecule::linker_dna(g, r, frames, t))
-        s.links.items.push_back({l.pos.x, l.pos.y, l.pos.z, l.radius, l.nucleosome, chromosome_of(g, LevelId::Nucleosome, l.nucleosome)});
+        s.links.items.push_back({l.pos.x, l.pos.y, l.pos.z, l.radius, l.nucleosome, palette_index(g, LevelId::Nucleosome, l.nucleosome, by_loci)});
     s.links.range = {0, static_cast<uint32_t>(s.links.items.size())};
     return s;
 }
@@ -163,13 +163,13 @@ Layer base_layer(const plan::Layer& pl, const scale::ScaleParams& p, const View&
     return l;
 }
 
-void add_sphere_layer(const Genome& g, const plan::Layer& pl, const Frustum& fr, uint64_t gk, FrameCache& cache, Layer& l,
-                      std::vector<PickEntry>& picks) {
+void add_sphere_layer(const Genome& g, const plan::Layer& pl, bool by_loci, const Frustum& fr, uint64_t gk, FrameCache& cache,
+                      Layer& l, std::vector<PickEntry>& picks) {
     for (const Range& scope : pl.ranges) {
         if (scope.size() == 0) continue;
-        const uint64_t key = cache_key({gk, static_cast<uint64_t>(pl.instances), scope.begin, scope.end});
+        const uint64_t key = cache_key({gk, static_cast<uint64_t>(pl.instances), scope.begin, scope.end, by_loci ? 1u : 0u});
         SphereDraw d;
-        d.block = cache.get<InstanceBlock>(key, [&] { return make_block(g, pl.instances, scope, key); });
+        d.block = cache.get<InstanceBlock>(key, [&] { return make_block(g, pl.instances, scope, by_loci, key); });
         d.runs = visible_runs(g, pl.instances, scope, fr);
         d.id_base = scope.begin;
         d.mask = pl.mask_by_parent ? MaskId::Parent : MaskId::Self;
@@ -193,8 +193,9 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
     const uint64_t tk = template_key(t);
     auto tables = cache.get<TemplateTables>(tk, [&] { return make_tables(t, tk); });
     const uint64_t seq_key = a.sequence ? cache_key({std::hash<std::string>{}(a.sequence->id())}) : 0;
-    const uint64_t sk = cache_key({gk, tk, seq_key, r.begin, r.end});
-    auto strand = cache.get<StrandData>(sk, [&] { return make_strand(g, r, t, *tables, a.sequence, sk); });
+    const bool by_loci = p.loci_colouring > 0.5;
+    const uint64_t sk = cache_key({gk, tk, seq_key, r.begin, r.end, by_loci ? 1u : 0u});
+    auto strand = cache.get<StrandData>(sk, [&] { return make_strand(g, r, t, *tables, a.sequence, by_loci, sk); });
 
     TemplateDraw d;
     d.tables = tables;
@@ -213,7 +214,7 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
         n.pos[0] = pos[i].x, n.pos[1] = pos[i].y, n.pos[2] = pos[i].z;
         std::copy(strand->rotations[i - r.begin].begin(), strand->rotations[i - r.begin].end(), n.rot);
         n.nucleosome = i;
-        n.colour = chromosome_of(g, LevelId::Nucleosome, i);
+        n.colour = palette_index(g, LevelId::Nucleosome, i, by_loci);
         d.visible.push_back(n);
     }
     PickEntry e;
@@ -306,7 +307,7 @@ Frame build_frame(const Genome& g, const plan::RenderPlan& plan, const scale::Sc
         if (pl.mask_layer >= 0 && pl.mask_layer < static_cast<int>(i)) l.masked_by = index_of[static_cast<size_t>(pl.mask_layer)];
         std::vector<PickEntry> picks;
         if (pl.needs_template) add_template_layer(g, pl, params, assets, frustum, gk, cache, l, picks);
-        else add_sphere_layer(g, pl, frustum, gk, cache, l, picks);
+        else add_sphere_layer(g, pl, params.loci_colouring > 0.5, frustum, gk, cache, l, picks);
         index_of[i] = static_cast<int>(f.layers.size());
         f.layers.push_back(std::move(l));
         f.pick_table.push_back(std::move(picks));

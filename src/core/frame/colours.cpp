@@ -25,6 +25,23 @@ Rgb chromosome_colour(const std::string& name, uint16_t copy_index) {
 
 Rgb nucleus_colour() { return {0.78f, 0.74f, 0.86f}; }
 
+namespace {
+// Alternate loci: the hue kept, the colour moved a quarter of the way to white
+// (dark colours) or darkened by a fifth (light ones), so neighbours part.
+constexpr float kLocusLighten = 0.25f, kLocusDarken = 0.8f, kLightLuminance = 0.6f;
+Rgb locus_shade(Rgb c) {
+    const float lum = 0.299f * c.r + 0.587f * c.g + 0.114f * c.b;
+    if (lum > kLightLuminance) return {c.r * kLocusDarken, c.g * kLocusDarken, c.b * kLocusDarken};
+    return {c.r + (1 - c.r) * kLocusLighten, c.g + (1 - c.g) * kLocusLighten, c.b + (1 - c.b) * kLocusLighten};
+}
+}  // namespace
+
+uint32_t palette_index(const Genome& g, LevelId l, uint32_t i, bool by_loci) {
+    const uint32_t c = chromosome_of(g, l, i);
+    const bool shade = by_loci && l >= LevelId::Locus && (ancestor(g, l, i, LevelId::Locus) & 1u);
+    return 2 * c + (shade ? 1 : 0);
+}
+
 uint8_t element_colour_index(uint8_t z) {
     switch (z) {
         case 6: return 0;
@@ -39,9 +56,13 @@ uint8_t element_colour_index(uint8_t z) {
 Theme make_theme(const Genome& g) {
     Theme t;
     t.single = nucleus_colour();
-    t.palette.reserve(g.chromosomes.size());
-    for (const auto& c : g.chromosomes) t.palette.push_back(chromosome_colour(c.name, c.copy_index));
-    if (t.palette.empty()) t.palette.push_back({0.5f, 0.5f, 0.5f});
+    t.palette.reserve(2 * g.chromosomes.size());
+    for (const auto& c : g.chromosomes) {
+        const Rgb base = chromosome_colour(c.name, c.copy_index);
+        t.palette.push_back(base);
+        t.palette.push_back(locus_shade(base));
+    }
+    if (t.palette.empty()) t.palette = {{0.5f, 0.5f, 0.5f}, {0.5f, 0.5f, 0.5f}};
     t.bases = {{{0.36f, 0.72f, 0.36f},    // A
                 {0.33f, 0.52f, 0.85f},    // C
                 {0.95f, 0.70f, 0.25f},    // G

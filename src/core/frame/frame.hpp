@@ -43,7 +43,7 @@ struct View {
 struct SphereInstance {
     float x, y, z, r;     // nm
     uint32_t parent;      // the id the next finer layer's mask compares with
-    uint32_t colour;      // palette index (the chromosome)
+    uint32_t colour;      // palette index: 2 * chromosome (+ 1 on alternate loci when colouring by loci)
 };
 static_assert(sizeof(SphereInstance) == 24);
 
@@ -134,7 +134,8 @@ struct TemplateDraw {
 enum class Colouring : uint8_t { Single, Chromosome, Nucleotide, Element };
 struct Theme {
     Rgb single;                      // the nucleus
-    std::vector<Rgb> palette;        // per chromosome index (copies resolved)
+    std::vector<Rgb> palette;        // 2 per chromosome index c (copies resolved): 2c its colour, 2c+1 its
+                                     // alternate-locus shade (colour by loci)
     std::array<Rgb, 6> bases{};      // A, C, G, T, N, histone protein
     std::array<Rgb, 6> elements{};   // C, N, O, P, S, other
     Rgb outline;

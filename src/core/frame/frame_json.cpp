@@ -52,10 +52,13 @@ std::string to_json(const Frame& f, const Genome& g) {
                  {"near_nm", v.near_nm}, {"far_nm", v.far_nm}, {"fov_y_deg", v.fov_y_deg},
                  {"viewport", {v.width, v.height}}, {"focus_distance_nm", v.focus_distance_nm}};
     json palette = json::array();
-    for (size_t i = 0; i < f.theme.palette.size(); ++i)
-        palette.push_back({{"chromosome", i < g.chromosomes.size() ? g.chromosomes[i].name : ""},
-                           {"copy_index", i < g.chromosomes.size() ? g.chromosomes[i].copy_index : 0},
-                           {"rgb", rgb(f.theme.palette[i])}});
+    for (size_t i = 0; i + 1 < f.theme.palette.size(); i += 2) {
+        const size_t c = i / 2;
+        palette.push_back({{"chromosome", c < g.chromosomes.size() ? g.chromosomes[c].name : ""},
+                           {"copy_index", c < g.chromosomes.size() ? g.chromosomes[c].copy_index : 0},
+                           {"rgb", rgb(f.theme.palette[i])},
+                           {"alternate_locus_rgb", rgb(f.theme.palette[i + 1])}});
+    }
     json bases = json::array(), elements = json::array();
     for (const Rgb& c : f.theme.bases) bases.push_back(rgb(c));
     for (const Rgb& c : f.theme.elements) elements.push_back(rgb(c));

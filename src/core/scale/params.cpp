@@ -21,6 +21,8 @@ const std::vector<ParamSpec>& param_specs() {
         {"ssao-samples", "SSAO samples per pixel", &ScaleParams::ssao_samples, 1, 64},
         {"ssao-strength", "SSAO darkening", &ScaleParams::ssao_strength, 0, 4},
         {"histones", "show the histone octamer at the atoms level (1) or not (0)", &ScaleParams::histones, 0, 1},
+        {"loci-colouring", "colour by loci: alternate loci in two shades of their chromosome's colour (1) or not (0)",
+         &ScaleParams::loci_colouring, 0, 1},
         {"fov", "vertical field of view, degrees", &ScaleParams::fov_deg, 5, 120},
         {"azimuth", "view direction around the vertical axis, degrees", &ScaleParams::azimuth_deg, -360, 360},
         {"elevation", "view direction above the horizon, degrees", &ScaleParams::elevation_deg, -89, 89},

@@ -25,6 +25,9 @@ struct ScaleParams {
     double ssao_radius = 2.5, ssao_samples = 16, ssao_strength = 1.0;
     // The histone octamer at the atoms level (1: shown, 0: off).
     double histones = 1;
+    // Colour by loci (the paper's expert variant): 1 shades alternate loci
+    // within their chromosome's hue, 0 gives one colour per chromosome.
+    double loci_colouring = 0;
     // Camera: vertical field of view, and the view direction (degrees).
     double fov_deg = 40, azimuth_deg = 25, elevation_deg = 20;
 };

@@ -157,17 +157,17 @@ TEST(Frame, ColoursPerLevelAndCopy) {
     EXPECT_EQ(loci.layers[0].colouring, frame::Colouring::Chromosome);
     // The palette follows the chromosome index: copies share the hue, the second is darker.
     const Genome& g = mini();
-    ASSERT_EQ(loci.theme.palette.size(), g.chromosomes.size());
+    ASSERT_EQ(loci.theme.palette.size(), 2 * g.chromosomes.size());
     const auto a = find_chromosome(g, "chr7", 0), b = find_chromosome(g, "chr7", 1);
     ASSERT_TRUE(a && b);
-    const frame::Rgb ca = loci.theme.palette[*a], cb = loci.theme.palette[*b];
+    const frame::Rgb ca = loci.theme.palette[2 * *a], cb = loci.theme.palette[2 * *b];
     EXPECT_NEAR(cb.r / ca.r, 0.82, 1e-4);
     EXPECT_NEAR(cb.g / ca.g, 0.82, 1e-4);
-    EXPECT_NE(loci.theme.palette[*find_chromosome(g, "chr1")].g, ca.g);
-    // Each instance carries its chromosome as palette index.
+    EXPECT_NE(loci.theme.palette[2 * *find_chromosome(g, "chr1")].g, ca.g);
+    // Each instance carries its chromosome's palette index.
     const auto& d = loci.layers[0].spheres.at(0);
     for (uint32_t i = d.block->range.begin; i < d.block->range.end; i += 97)
-        EXPECT_EQ(d.block->items[i - d.block->range.begin].colour, chromosome_of(g, LevelId::Locus, i));
+        EXPECT_EQ(d.block->items[i - d.block->range.begin].colour, 2 * chromosome_of(g, LevelId::Locus, i));
     // Nucleotide colours from the nucleotides level, element colours at the atoms.
     EXPECT_EQ(j.at(5).layers[0].colouring, frame::Colouring::Nucleotide);
     EXPECT_EQ(j.at(7).layers[0].colouring, frame::Colouring::Element);
@@ -178,6 +178,34 @@ TEST(Frame, ColoursPerLevelAndCopy) {
     const Range chr7 = descendants(g, LevelId::Chromosome, j.focus.chromosome, LevelId::Locus);
     EXPECT_EQ(loci.layers[0].highlight.begin, chr7.begin);
     EXPECT_EQ(loci.layers[0].highlight.end, chr7.end);
+}
+
+TEST(Frame, ColourByLociShadesAlternateLoci) {
+    Journey j;
+    const Genome& g = mini();
+    j.p.loci_colouring = 1;
+    for (double s : {1.0, 3.0}) {
+        const frame::Frame f = j.at(s);
+        const auto& d = f.layers[0].spheres.at(0);
+        const LevelId l = d.block->level;
+        size_t shaded = 0;
+        for (uint32_t i = d.block->range.begin; i < d.block->range.end; i += 7) {
+            const uint32_t locus = ancestor(g, l, i, LevelId::Locus);
+            const uint32_t c = d.block->items[i - d.block->range.begin].colour;
+            EXPECT_EQ(c / 2, chromosome_of(g, l, i));
+            EXPECT_EQ(c % 2, locus % 2);
+            shaded += c % 2;
+        }
+        EXPECT_GT(shaded, 0u);
+        // The two shades of a chromosome differ but keep its hue's order of channels.
+        const frame::Rgb a = f.theme.palette[0], b = f.theme.palette[1];
+        EXPECT_GT(std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b), 0.05f);
+        EXPECT_EQ(a.r > a.g, b.r > b.g);
+    }
+    // Off by default: one colour per chromosome.
+    Journey k;
+    const frame::Frame plain = k.at(1);
+    for (const auto& it : plain.layers[0].spheres.at(0).block->items) EXPECT_EQ(it.colour % 2, 0u);
 }
 
 TEST(Frame, MaskTargetsAreExplicitLayerIndices) {
