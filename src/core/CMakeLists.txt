@@ -1,5 +1,26 @@
-# st_core: the genome model, file formats, generator. It links no graphics
-# library and may include none (tests/layering checks the sources).
+# The core libraries. Those a browser (WebAssembly) build links need neither
+# htslib nor POSIX file calls (no open/stat/mmap/popen, no cache directory):
+#
+#   st_core         model, synth, scale, plan, and the format readers and
+#                   writers on bytes in memory (native, GSS, .3dg)
+#   st_template_io  the nucleosome template reader on bytes (gemmi; C++17)
+#   st_molecule     nucleosome frames, linker DNA, the built-in template
+#   st_frame        the frame module (src/core/frame/*.cpp), when present
+#
+# Everything that touches the file system is in st_io_files, which the CLI,
+# the renderer, the tests and the benchmarks link: files and atomic writes,
+# the path-based readers and writers, the genome cache, FASTA (htslib), PNG.
+#
+# None of them may include or link graphics or window libraries: cmake/poison
+# comes first on their include path (a GL, EGL, GLFW or ImGui include is a
+# compile error), and the check at the end of the configure fails on a link.
+set(ST_POISON_DIR ${PROJECT_SOURCE_DIR}/cmake/poison)
+set(ST_CORE_TARGETS "")
+macro(st_core_library name)
+  target_include_directories(${name} BEFORE PRIVATE ${ST_POISON_DIR})
+  list(APPEND ST_CORE_TARGETS ${name})
+endmacro()
+
 set(ST_EMBED_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_data.cpp)
 add_custom_command(
   OUTPUT ${ST_EMBED_CPP}
@@ -13,18 +34,15 @@ add_custom_command(
 
 add_library(st_core STATIC
   model/genome.cpp
-  io/atomic_file.cpp
   io/text.cpp
   io/import.cpp
-  io/native.cpp
+  io/native_reader.cpp
+  io/native_writer.cpp
   io/gss_reader.cpp
   io/gss_writer.cpp
   io/tdg_reader.cpp
   io/tdg_writer.cpp
   io/formats.cpp
-  io/cache.cpp
-  io/png.cpp
-  io/fasta.cpp
   synth/hilbert.cpp
   synth/territories.cpp
   synth/generator.cpp
@@ -34,11 +52,95 @@ add_library(st_core STATIC
   plan/plan_json.cpp
   ${ST_EMBED_CPP})
 target_include_directories(st_core PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${FAST_FLOAT_INCLUDE})
-target_link_libraries(st_core PUBLIC fmt::fmt Threads::Threads PRIVATE st_warnings nlohmann_json::nlohmann_json PkgConfig::XXHASH PkgConfig::STB PkgConfig::HTSLIB)
+target_link_libraries(st_core PUBLIC fmt::fmt Threads::Threads PRIVATE st_warnings nlohmann_json::nlohmann_json PkgConfig::XXHASH)
+st_core_library(st_core)
 
-# st_molecule: the nucleosome template (gemmi reads PDB and mmCIF). Apart
-# from st_core so that the readers' fuzz build (clang) does not compile
-# gemmi, whose 0.5 headers clang rejects in C++20.
+# st_template_io: PDB/mmCIF/mmJSON bytes -> NucleosomeTemplate (gemmi, header
+# only). C++17: gemmi 0.5's headers are rejected by clang in C++20, and the
+# fuzz build (clang) compiles this reader.
+add_library(st_template_io STATIC io/template_reader.cpp)
+set_target_properties(st_template_io PROPERTIES CXX_STANDARD 17)
+target_include_directories(st_template_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(st_template_io PUBLIC st_core PRIVATE st_warnings)
+st_core_library(st_template_io)
+
+# st_molecule: the nucleosome template placed along a fiber.
 add_library(st_molecule STATIC molecule/template.cpp)
 target_include_directories(st_molecule PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(st_molecule PUBLIC st_core PRIVATE st_warnings)
+target_link_libraries(st_molecule PUBLIC st_core st_template_io PRIVATE st_warnings)
+st_core_library(st_molecule)
+
+# ---- st_frame: the frame module ---------------------------------------------
+# Its sources go in src/core/frame/*.cpp (another branch adds them); they are
+# picked up here. It may link st_core and st_molecule, never st_io_files:
+# no htslib, no POSIX file calls. The poison and link checks cover it.
+file(GLOB ST_FRAME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/frame/*.cpp)
+if(ST_FRAME_SOURCES)
+  add_library(st_frame STATIC ${ST_FRAME_SOURCES})
+  target_include_directories(st_frame PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(st_frame PUBLIC st_core st_molecule PRIVATE st_warnings)
+  st_core_library(st_frame)
+endif()
+# ------------------------------------------------------------------------------
+
+# st_io_files: everything that opens, maps or writes files.
+add_library(st_io_files STATIC
+  io/files.cpp
+  io/atomic_file.cpp
+  io/file_readers.cpp
+  io/file_writers.cpp
+  io/template_file_reader.cpp
+  io/cache.cpp
+  io/fasta.cpp
+  io/png.cpp
+  molecule/template_files.cpp)
+target_include_directories(st_io_files PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${FAST_FLOAT_INCLUDE})
+target_link_libraries(st_io_files PUBLIC st_core st_template_io st_molecule
+                      PRIVATE st_warnings PkgConfig::XXHASH PkgConfig::STB PkgConfig::HTSLIB)
+st_core_library(st_io_files)
+
+# Configure-time layering check: no core library links a graphics or window
+# library, directly or through another target; the browser-linkable ones
+# (all but st_io_files) link no htslib and not st_io_files either.
+set(ST_CORE_TARGETS ${ST_CORE_TARGETS} CACHE INTERNAL "core library targets")
+function(st_check_core_links)
+  foreach(core IN LISTS ST_CORE_TARGETS)
+    set(todo ${core})
+    set(done "")
+    while(todo)
+      list(POP_FRONT todo t)
+      if(t IN_LIST done)
+        continue()
+      endif()
+      list(APPEND done ${t})
+      if(NOT TARGET ${t})
+        continue()
+      endif()
+      get_target_property(aliased ${t} ALIASED_TARGET)
+      if(aliased)
+        list(APPEND todo ${aliased})
+      endif()
+      foreach(prop LINK_LIBRARIES INTERFACE_LINK_LIBRARIES)
+        get_target_property(libs ${t} ${prop})
+        if(NOT libs)
+          continue()
+        endif()
+        foreach(lib IN LISTS libs)
+          string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" lib "${lib}")
+          string(REGEX MATCH "[^/]+$" leaf "${lib}")
+          if(leaf MATCHES "(^|[:_./-]|^-l)(epoxy|EPOXY|EGL|GL|GLX|GLESv[0-9]|OpenGL|glfw|GLFW|glfw3|imgui|st_render)([:_./-]|$)")
+            message(FATAL_ERROR "layering: ${core} links the graphics or window library '${lib}' (through ${t}); "
+                                "src/core may not (docs/ARCHITECTURE.md, Rules)")
+          endif()
+          if(NOT core STREQUAL "st_io_files" AND leaf MATCHES "(^|[:_./-]|^-l)(HTSLIB|hts|st_io_files)([:_./-]|$)")
+            message(FATAL_ERROR "layering: ${core} links '${lib}' (through ${t}); only st_io_files may touch files "
+                                "or htslib, so that a browser build can link ${core}")
+          endif()
+          list(APPEND todo ${lib})
+        endforeach()
+      endforeach()
+    endwhile()
+  endforeach()
+endfunction()
+# Deferred to the end of the configure, after every target_link_libraries call.
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL st_check_core_links)

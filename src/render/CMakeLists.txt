@@ -9,4 +9,4 @@ add_custom_command(
   COMMENT "Embedding shaders/")
 add_library(st_render STATIC context.cpp gl_util.cpp renderer.cpp ${ST_SHADERS_CPP})
 target_include_directories(st_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(st_render PUBLIC st_core st_molecule PRIVATE st_warnings PkgConfig::EPOXY PkgConfig::EGL)
+target_link_libraries(st_render PUBLIC st_core st_molecule st_io_files PRIVATE st_warnings PkgConfig::EPOXY PkgConfig::EGL)

@@ -1,3 +1,4 @@
+// Format names and detection, and loading and saving any format in memory.
 #include "core/io/formats.hpp"
 
 #include <algorithm>
@@ -5,6 +6,7 @@
 #include "core/io/error.hpp"
 #include "core/io/gss.hpp"
 #include "core/io/native.hpp"
+#include "core/io/text.hpp"
 
 namespace st::io {
 
@@ -33,28 +35,58 @@ const char* format_name(Format f) {
     return "?";
 }
 
-Genome load_genome(const std::string& path, std::optional<Format> format, const LoadOptions& o,
-                   ImportReport& report) {
+std::optional<Format> format_from_content(std::span<const uint8_t> bytes) {
+    if (looks_native(bytes)) return Format::Native;
+    std::string_view text = as_text(bytes.first(std::min<size_t>(bytes.size(), 1 << 16)));
+    if (find_binary_byte(text) != std::string_view::npos) return std::nullopt;
+    static constexpr std::string_view kGssTags[] = {"<gs>", "<cs>", "<ls>", "<fs>", "<un ", "<ens-chr>", "<lt>", "<sp>"};
+    std::string_view line;
+    for (int seen = 0; seen < 50 && next_line(text, line);) {
+        const std::string_view s = trim(line);
+        if (s.empty() || s.front() == '#') continue;
+        ++seen;
+        for (std::string_view tag : kGssTags)
+            if (s.substr(0, tag.size()) == tag) return Format::Gss;
+        std::string_view f[6];
+        bool more = false;
+        const size_t n = split_fields(s, f, 6, &more);
+        if ((n == 5 || n == 6) && !more && parse_uint(f[1]) && parse_double(f[2]) && parse_double(f[3]) && parse_double(f[4]))
+            return Format::Tdg;
+        if (s.front() != '<') return std::nullopt;  // neither: a GSS file starts with tags
+    }
+    return std::nullopt;
+}
+
+Genome load_genome_from_memory(std::span<const uint8_t> bytes, std::string_view name, std::optional<Format> format,
+                               const LoadOptions& o, ImportReport& report) {
+    const std::string n(name);
     if (!format) {
-        if (looks_native(path)) format = Format::Native;
-        else format = format_from_extension(path);
+        if (looks_native(bytes)) format = Format::Native;
+        else format = format_from_extension(n);
+        if (!format) format = format_from_content(bytes);
     }
     if (!format)
-        throw InputError(path, 0, "unknown format: use a .stg, .gss or .3dg extension, or --from");
+        throw InputError(n, 0, "unknown format: not a native, GSS or .3dg genome (give a .stg, .gss or .3dg name, or the format)");
     switch (*format) {
-        case Format::Native: return read_native(path);
-        case Format::Gss: return read_gss(path, o.import, report);
-        case Format::Tdg: return read_3dg(path, o.import, o.tdg, report);
+        case Format::Native: return read_native(bytes, n);
+        case Format::Gss: return read_gss(bytes, n, o.import, report);
+        case Format::Tdg: return read_3dg(bytes, n, o.import, o.tdg, report);
     }
     return {};
 }
 
-void save_genome(const Genome& g, const std::string& path, Format format) {
+std::vector<uint8_t> save_genome_to_memory(const Genome& g, Format format) {
+    std::vector<uint8_t> out;
+    const ByteSink sink = [&out](const void* d, size_t size) {
+        const auto* p = static_cast<const uint8_t*>(d);
+        out.insert(out.end(), p, p + size);
+    };
     switch (format) {
-        case Format::Native: return write_native(g, path);
-        case Format::Gss: return write_gss(g, path);
-        case Format::Tdg: return write_3dg(g, path);
+        case Format::Native: write_native(g, sink); break;
+        case Format::Gss: write_gss(g, sink); break;
+        case Format::Tdg: write_3dg(g, sink); break;
     }
+    return out;
 }
 
 }  // namespace st::io

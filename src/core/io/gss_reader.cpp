@@ -390,9 +390,8 @@ Genome parse_gss(std::string_view text, const std::string& file, const ImportOpt
     return p.run(text);
 }
 
-Genome read_gss(const std::string& path, const ImportOptions& o, ImportReport& report) {
-    const std::string text = read_file(path);
-    return parse_gss(text, path, o, report);
+Genome read_gss(std::span<const uint8_t> bytes, std::string_view name, const ImportOptions& o, ImportReport& report) {
+    return parse_gss(as_text(bytes), std::string(name), o, report);
 }
 
 }  // namespace st::io

@@ -4,7 +4,6 @@
 // nucleosomes). Coordinates in nm, ranges 0-based half-open.
 #include <fmt/format.h>
 
-#include "core/io/atomic_file.hpp"
 #include "core/io/gss.hpp"
 
 namespace st::io {
@@ -18,7 +17,7 @@ std::string ensembl_name(const std::string& name) {
 
 class Writer {
 public:
-    Writer(const Genome& g, AtomicFile& f) : g_(g), f_(f) {}
+    Writer(const Genome& g, const ByteSink& sink) : g_(g), sink_(sink) {}
 
     void run() {
         if (!g_.assembly.empty()) put(fmt::format("<sp>{}</sp>\n", g_.assembly));
@@ -62,22 +61,24 @@ private:
         if (buf_.size() > (1u << 20)) flush();
     }
     void flush() {
-        f_.write(buf_);
+        if (!buf_.empty()) sink_(buf_.data(), buf_.size());
         buf_.clear();
     }
 
     const Genome& g_;
-    AtomicFile& f_;
+    const ByteSink& sink_;
     std::string buf_;
     uint64_t id_ = 0;
 };
 
 }  // namespace
 
-void write_gss(const Genome& g, const std::string& path) {
-    AtomicFile f(path);
-    Writer(g, f).run();
-    f.commit();
+void write_gss(const Genome& g, const ByteSink& sink) { Writer(g, sink).run(); }
+
+std::string gss_text(const Genome& g) {
+    std::string out;
+    write_gss(g, [&out](const void* d, size_t n) { out.append(static_cast<const char*>(d), n); });
+    return out;
 }
 
 }  // namespace st::io

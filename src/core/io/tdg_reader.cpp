@@ -146,9 +146,9 @@ Genome parse_3dg(std::string_view text, const std::string& file, const ImportOpt
     return g;
 }
 
-Genome read_3dg(const std::string& path, const ImportOptions& o, const TdgOptions& t, ImportReport& report) {
-    const std::string text = read_file(path);
-    return parse_3dg(text, path, o, t, report);
+Genome read_3dg(std::span<const uint8_t> bytes, std::string_view name, const ImportOptions& o, const TdgOptions& t,
+                ImportReport& report) {
+    return parse_3dg(as_text(bytes), std::string(name), o, t, report);
 }
 
 }  // namespace st::io

@@ -1,14 +1,12 @@
 // .3dg writer: Dip-C style lines "1(mat)\t<start>\tx\ty\tz", coordinates in nm.
 #include <fmt/format.h>
 
-#include "core/io/atomic_file.hpp"
 #include "core/io/tdg.hpp"
 
 namespace st::io {
 
-void write_3dg(const Genome& g, const std::string& path, LevelId level) {
+void write_3dg(const Genome& g, const ByteSink& sink, LevelId level) {
     if (!g.has(level)) level = g.finest();
-    AtomicFile f(path);
     std::string buf;
     const Level& lv = g.level(level);
     for (uint32_t i = 0; i < lv.size(); ++i) {
@@ -18,12 +16,17 @@ void write_3dg(const Genome& g, const std::string& path, LevelId level) {
         const Vec3 p = lv.pos[i];
         fmt::format_to(std::back_inserter(buf), "{}({})\t{}\t{:.3f}\t{:.3f}\t{:.3f}\n", name, hap, lv.start[i], p.x, p.y, p.z);
         if (buf.size() > (1u << 20)) {
-            f.write(buf);
+            sink(buf.data(), buf.size());
             buf.clear();
         }
     }
-    f.write(buf);
-    f.commit();
+    if (!buf.empty()) sink(buf.data(), buf.size());
+}
+
+std::string tdg_text(const Genome& g, LevelId level) {
+    std::string out;
+    write_3dg(g, [&out](const void* d, size_t n) { out.append(static_cast<const char*>(d), n); }, level);
+    return out;
 }
 
 }  // namespace st::io

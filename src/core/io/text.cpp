@@ -1,26 +1,8 @@
 #include "core/io/text.hpp"
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <fmt/format.h>
 
-#include "core/io/error.hpp"
-
 namespace st::io {
-
-std::string read_file(const std::string& path) {
-    FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
-    std::string data;
-    char buf[1 << 16];
-    size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) data.append(buf, n);
-    const bool err = std::ferror(f);
-    std::fclose(f);
-    if (err) throw InputError(path, 0, "read error");
-    return data;
-}
 
 std::string quote(std::string_view s, size_t max) {
     std::string out = "'";

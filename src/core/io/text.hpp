@@ -1,18 +1,27 @@
-// Helpers shared by the text readers: whole-file loading, line splitting,
-// number parsing (fast_float, std::from_chars) and the text/binary check.
+// Helpers shared by the text readers: line splitting, number parsing
+// (fast_float, std::from_chars) and the text/binary check. Whole-file
+// reading is in core/io/files.hpp (st_io_files).
 #pragma once
 
 #include <charconv>
 #include <cstdint>
 #include <fast_float/fast_float.h>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
+#include "core/io/files.hpp"  // read_file (st_io_files), for the callers that found it here
+
 namespace st::io {
 
-// Reads a whole file; throws InputError when it cannot be opened.
-std::string read_file(const std::string& path);
+// Bytes in memory as text (no copy).
+inline std::string_view as_text(std::span<const uint8_t> bytes) {
+    return {reinterpret_cast<const char*>(bytes.data()), bytes.size()};
+}
+inline std::span<const uint8_t> as_bytes(std::string_view text) {
+    return {reinterpret_cast<const uint8_t*>(text.data()), text.size()};
+}
 
 inline std::string_view trim(std::string_view s) {
     while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
