@@ -7,9 +7,10 @@ add_executable(st_tests
   core/io/gss_test.cpp
   core/io/tdg_test.cpp
   core/io/malformed_test.cpp
+  core/io/memory_test.cpp
   core/plan/plan_test.cpp
   core/molecule/template_test.cpp)
-target_link_libraries(st_tests PRIVATE st_molecule st_core st_warnings_base GTest::gtest_main)
+target_link_libraries(st_tests PRIVATE st_molecule st_io_files st_core st_warnings_base GTest::gtest_main)
 target_compile_definitions(st_tests PRIVATE
   ST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
@@ -23,11 +24,33 @@ add_test(NAME cli.end_to_end
 # The core may not include graphics or window headers.
 add_test(NAME layering.core_has_no_gl
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.sh ${PROJECT_SOURCE_DIR})
+# The poison headers (cmake/poison) work: a translation unit compiled with
+# st_core's include directories, in their order, that includes a graphics or
+# window header fails to compile with the poison's message. Each probe is a
+# target outside "all" that the test builds (one at a time: one ninja).
+foreach(h epoxy/gl.h GL/gl.h GLES3/gl3.h EGL/egl.h GLFW/glfw3.h imgui.h)
+  string(MAKE_C_IDENTIFIER "${h}" id)
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/layering/probe_${id}.cpp
+       CONTENT "// A core file that includes <${h}>: must not compile.\n#include <${h}>\nint st_layering_probe_${id};\n")
+  add_library(st_layering_probe_${id} OBJECT EXCLUDE_FROM_ALL ${CMAKE_CURRENT_BINARY_DIR}/layering/probe_${id}.cpp)
+  target_include_directories(st_layering_probe_${id} PRIVATE $<TARGET_PROPERTY:st_core,INCLUDE_DIRECTORIES>)
+  add_test(NAME layering.poison.${id}
+    COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target st_layering_probe_${id})
+  set_tests_properties(layering.poison.${id} PROPERTIES
+    PASS_REGULAR_EXPRESSION "ScaleTrotter layering: <${h}> included from src/core" RESOURCE_LOCK build_dir)
+endforeach()
+# The libraries a browser build links call no POSIX file function and no htslib.
+set(ST_BROWSER_LIBS $<TARGET_FILE:st_core> $<TARGET_FILE:st_template_io> $<TARGET_FILE:st_molecule>)
+if(TARGET st_frame)
+  list(APPEND ST_BROWSER_LIBS $<TARGET_FILE:st_frame>)
+endif()
+add_test(NAME layering.browser_core_symbols
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_symbols.sh ${CMAKE_NM} ${ST_BROWSER_LIBS})
 
 # GL tests: headless renders compared with goldens (label "gl").
 if(ST_RENDER)
   add_executable(st_gl_tests render/golden_test.cpp)
-  target_link_libraries(st_gl_tests PRIVATE st_render st_core st_warnings_base GTest::gtest_main PkgConfig::EPOXY)
+  target_link_libraries(st_gl_tests PRIVATE st_render st_io_files st_core st_warnings_base GTest::gtest_main PkgConfig::EPOXY)
   target_compile_definitions(st_gl_tests PRIVATE
     ST_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
     ST_GOLDEN_OUT_DEFAULT="${CMAKE_BINARY_DIR}/golden-out")
