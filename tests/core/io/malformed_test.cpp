@@ -38,6 +38,8 @@ const Case kCases[] = {
     {"negative_pos.3dg", 2, "bad position '-5'"},
     {"repeated_pos.3dg", 3, "position 0 of chr1(maternal) repeated (also at line 1)"},
     {"binary.3dg", 0, "not a text file"},
+    {"truncated.stg", 0, "byte 1000: file is 1000 bytes, header says 2176 (truncated)"},
+    {"flipped.stg", 0, "section 2 (level 1) checksum mismatch (corrupted)"},
 };
 
 // Readable failure output.
