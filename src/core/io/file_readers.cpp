@@ -1,21 +1,54 @@
 // The path-based readers (st_io_files): each reads or maps the file and hands
 // the bytes to the memory reader in st_core, naming the file in errors.
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "core/io/error.hpp"
 #include "core/io/files.hpp"
 #include "core/io/formats.hpp"
 #include "core/io/gss.hpp"
 #include "core/io/native.hpp"
+#include "core/io/native_format.hpp"
 #include "core/io/tdg.hpp"
 #include "core/io/text.hpp"
 
 namespace st::io {
 
+namespace {
+
+struct Fd {
+    int fd;
+    ~Fd() {
+        if (fd >= 0) ::close(fd);
+    }
+};
+
+}  // namespace
+
+// The sections go from the page cache straight into the genome's arrays
+// (pread, on two threads for a large file): one copy, no mapping.
 Genome read_native(const std::string& path) {
-    const MappedFile f(path);
-    return read_native(f.bytes(), path);
+    const Fd f{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+    if (f.fd < 0) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
+    struct stat sb {};
+    if (::fstat(f.fd, &sb) != 0) throw InputError(path, 0, std::string("cannot stat: ") + std::strerror(errno));
+    native_layout::Source src;
+    src.size = static_cast<uint64_t>(sb.st_size);
+    src.read = [&path, fd = f.fd](void* dst, uint64_t offset, uint64_t size) {
+        auto* p = static_cast<char*>(dst);
+        while (size > 0) {
+            const ssize_t r = ::pread(fd, p, size > (1u << 30) ? (1u << 30) : size, static_cast<off_t>(offset));
+            if (r <= 0) throw InputError::at_byte(path, offset, "file is truncated");
+            p += r;
+            size -= static_cast<uint64_t>(r);
+            offset += static_cast<uint64_t>(r);
+        }
+    };
+    return native_layout::read_native(src, path);
 }
 
 bool looks_native(const std::string& path) {

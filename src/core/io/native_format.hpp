@@ -3,6 +3,10 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <string_view>
+
+#include "core/model/genome.hpp"
 
 namespace st::io::native_layout {
 
@@ -38,5 +42,16 @@ struct Section {
 static_assert(sizeof(Section) == 32);
 
 inline uint64_t align_up(uint64_t v) { return (v + kAlign - 1) / kAlign * kAlign; }
+
+// Where the reader gets its bytes: `size` bytes in all, `read` copies
+// [offset, offset + n) into dst (the caller has checked the range; it may
+// throw InputError). Memory: a memcpy; a file (st_io_files): pread, so that
+// sections go straight from the page cache into the genome's arrays, on two
+// threads. read may be called from two threads at once.
+struct Source {
+    uint64_t size = 0;
+    std::function<void(void* dst, uint64_t offset, uint64_t n)> read;
+};
+Genome read_native(const Source& src, std::string_view name);
 
 }  // namespace st::io::native_layout

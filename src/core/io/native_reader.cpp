@@ -49,17 +49,27 @@ constexpr uint64_t kParallelBytes = uint64_t{1} << 22;
 
 }  // namespace
 
-Genome read_native(std::span<const uint8_t> bytes, std::string_view name_view) {
+Genome read_native(std::span<const uint8_t> bytes, std::string_view name) {
+    Source src;
+    src.size = bytes.size();
+    src.read = [base = bytes.data()](void* dst, uint64_t offset, uint64_t n) {
+        if (n) std::memcpy(dst, base + offset, n);
+    };
+    return native_layout::read_native(src, name);
+}
+
+Genome native_layout::read_native(const Source& src, std::string_view name_view) {
     const std::string name(name_view);
-    const uint8_t* base = bytes.data();
-    const uint64_t file_size = bytes.size();
+    const uint64_t file_size = src.size;
     Header h{};
     if (file_size < sizeof h) {
-        if (file_size >= 8 && std::memcmp(base, kMagic, 8) == 0)
+        char magic[8] = {};
+        if (file_size >= 8) src.read(magic, 0, 8);
+        if (file_size >= 8 && std::memcmp(magic, kMagic, 8) == 0)
             throw InputError::at_byte(name, file_size, fmt::format("file is truncated: {} bytes, the header alone is {}", file_size, sizeof h));
         throw InputError(name, 0, "not a ScaleTrotter genome file (too short)");
     }
-    std::memcpy(&h, base, sizeof h);
+    src.read(&h, 0, sizeof h);
     if (std::memcmp(h.magic, kMagic, 8) != 0) throw InputError(name, 0, "not a ScaleTrotter genome file (bad magic)");
     if (h.endian != kEndian) throw InputError::at_byte(name, 12, "written on a machine of other byte order");
     if (XXH3_64bits(&h, 40) != h.header_checksum) throw InputError::at_byte(name, 0, "header checksum mismatch (corrupted)");
@@ -72,7 +82,7 @@ Genome read_native(std::span<const uint8_t> bytes, std::string_view name_view) {
     if (h.section_count > kMaxSections || sizeof h + uint64_t{h.section_count} * sizeof(Section) > file_size)
         throw InputError::at_byte(name, sizeof h, "section table out of bounds");
     std::vector<Section> table(h.section_count);
-    if (!table.empty()) std::memcpy(table.data(), base + sizeof h, table.size() * sizeof(Section));
+    src.read(table.data(), sizeof h, table.size() * sizeof(Section));
     if (XXH3_64bits(table.data(), table.size() * sizeof(Section)) != h.table_checksum)
         throw InputError::at_byte(name, sizeof h, "section table checksum mismatch (corrupted)");
 
@@ -83,8 +93,9 @@ Genome read_native(std::span<const uint8_t> bytes, std::string_view name_view) {
                                       fmt::format("section {} (kind {}, level {}) out of bounds: [{}, +{}) in {} bytes", i,
                                                   s.kind, s.level, s.offset, s.size, file_size));
     }
-    auto check_section = [&](const Section& s) {
-        if (XXH3_64bits(base + s.offset, s.size) != s.checksum)
+    auto section_data = [&](const Section& s, void* dst) {
+        src.read(dst, s.offset, s.size);
+        if (XXH3_64bits(dst, s.size) != s.checksum)
             throw InputError::at_byte(name, s.offset, fmt::format("section {} (level {}) checksum mismatch (corrupted)", s.kind, s.level));
     };
 
@@ -96,10 +107,11 @@ Genome read_native(std::span<const uint8_t> bytes, std::string_view name_view) {
             meta_s = &s;
         }
     if (!meta_s) throw InputError::at_byte(name, sizeof h, "no metadata section");
-    check_section(*meta_s);
+    std::string meta_text(meta_s->size, '\0');
+    section_data(*meta_s, meta_text.data());
     std::vector<uint64_t> counts;
     try {
-        const auto meta = nlohmann::json::parse(base + meta_s->offset, base + meta_s->offset + meta_s->size);
+        const auto meta = nlohmann::json::parse(meta_text);
         g.assembly = meta.at("assembly").get<std::string>();
         g.level_count = static_cast<int>(meta_uint(meta.at("level_count"), "level_count", kLevelCount));
         if (g.level_count < 1) throw std::runtime_error("level_count is 0");
@@ -121,9 +133,9 @@ Genome read_native(std::span<const uint8_t> bytes, std::string_view name_view) {
     } catch (const std::exception& e) {
         throw InputError::at_byte(name, meta_s->offset, std::string("bad metadata: ") + e.what());
     }
-    // Check every section's size first, then allocate, copy and checksum the
+    // Check every section's size first, then allocate, read and checksum the
     // sections, largest first, on two threads when they are large (fresh
-    // pages cost as much as the copy, so that is shared out too).
+    // pages cost as much as reading them, so that is shared out too).
     struct Job {
         const Section* s;
         std::function<void*()> allocate;
@@ -171,10 +183,7 @@ Genome read_native(std::span<const uint8_t> bytes, std::string_view name_view) {
     auto worker = [&] {
         for (size_t j; (j = next.fetch_add(1)) < jobs.size();) {
             try {
-                const Section& s = *jobs[j].s;
-                check_section(s);
-                void* dst = jobs[j].allocate();
-                if (s.size) std::memcpy(dst, base + s.offset, s.size);
+                section_data(*jobs[j].s, jobs[j].allocate());
             } catch (...) {
                 std::lock_guard lock(failure_m);
                 if (!failure) failure = std::current_exception();
@@ -219,8 +228,11 @@ Genome read_native(std::span<const uint8_t> bytes, std::string_view name_view) {
         } else if (!lv.child_begin.empty()) {
             throw InputError(name, 0, fmt::format("{} level: the finest level has child ranges", lname));
         }
+        // Bounds: on every coarse level or on none (compute_bounds' layout),
+        // never on the finest.
         const auto& b = g.bounds[k];
-        if (b.centre.size() != b.radius.size() || (!b.centre.empty() && b.centre.size() != counts[k]))
+        const bool want = k + 1 < g.level_count && !g.bounds[0].centre.empty();
+        if (b.centre.size() != (want ? counts[k] : 0) || b.radius.size() != b.centre.size())
             throw InputError(name, 0, fmt::format("{} level: bounds incomplete", lname));
     }
     if (g.bounds[0].centre.empty() && g.level_count > 1) compute_bounds(g);
