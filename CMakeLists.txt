@@ -30,7 +30,8 @@ if(ST_WERROR)
 endif()
 if(ST_FUZZ)
   # Everything is instrumented for coverage; the fuzz targets link libFuzzer.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  # Undefined behaviour stops the fuzzer like a crash (-fno-sanitize-recover).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(ST_SANITIZE)

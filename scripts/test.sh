@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite: a build with warnings as errors and its tests, the
 # same under AddressSanitizer + UndefinedBehaviorSanitizer, and a short
-# libFuzzer run of each text reader. FUZZ_SECONDS (default 15) per target.
+# libFuzzer run of each reader (GSS, .3dg, native, template). FUZZ_SECONDS
+# (default 15) per target.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -17,7 +18,7 @@ cmake --preset ci-asan >/dev/null
 cmake --build --preset ci-asan -j "$jobs"
 ctest --preset ci-asan -j "$jobs" -LE gl   # GL tests run in the first build: Mesa under ASan is slow and leaks by design
 
-echo "== fuzz the text readers"
+echo "== fuzz the readers"
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz -j "$jobs"
 bash fuzz/run.sh "${FUZZ_SECONDS:-15}"

@@ -60,6 +60,13 @@ st_core_library(st_core)
 # fuzz build (clang) compiles this reader.
 add_library(st_template_io STATIC io/template_reader.cpp)
 set_target_properties(st_template_io PROPERTIES CXX_STANDARD 17)
+# gemmi 0.5 shifts negative ints (ialpha4_id on bytes >= 0x80, the hash of a
+# negative residue number): defined in C++20, undefined in C++17, which this
+# reader must use. Under the sanitizers (fuzz, asan) that one check is off
+# here; every other UBSan check stays on.
+if(ST_FUZZ OR ST_SANITIZE)
+  target_compile_options(st_template_io PRIVATE -fno-sanitize=shift-base)
+endif()
 target_include_directories(st_template_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(st_template_io PUBLIC st_core PRIVATE st_warnings)
 st_core_library(st_template_io)
