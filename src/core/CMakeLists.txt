@@ -43,6 +43,8 @@ add_library(st_core STATIC
   io/tdg_reader.cpp
   io/tdg_writer.cpp
   io/formats.cpp
+  io/genome_reader.cpp
+  io/genome_writer.cpp
   synth/hilbert.cpp
   synth/territories.cpp
   synth/generator.cpp
@@ -99,7 +101,8 @@ add_library(st_io_files STATIC
   io/template_file_reader.cpp
   io/cache.cpp
   io/fasta.cpp
-  io/png.cpp
+  io/png_reader.cpp
+  io/png_writer.cpp
   molecule/template_files.cpp)
 target_include_directories(st_io_files PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${FAST_FLOAT_INCLUDE})
 target_link_libraries(st_io_files PUBLIC st_core st_template_io st_molecule

@@ -1,10 +1,9 @@
-// Format names and detection, and loading and saving any format in memory.
+// Format names and detection by name, extension or content.
 #include "core/io/formats.hpp"
 
 #include <algorithm>
 
 #include "core/io/error.hpp"
-#include "core/io/gss.hpp"
 #include "core/io/native.hpp"
 #include "core/io/text.hpp"
 
@@ -55,38 +54,6 @@ std::optional<Format> format_from_content(std::span<const uint8_t> bytes) {
         if (s.front() != '<') return std::nullopt;  // neither: a GSS file starts with tags
     }
     return std::nullopt;
-}
-
-Genome load_genome_from_memory(std::span<const uint8_t> bytes, std::string_view name, std::optional<Format> format,
-                               const LoadOptions& o, ImportReport& report) {
-    const std::string n(name);
-    if (!format) {
-        if (looks_native(bytes)) format = Format::Native;
-        else format = format_from_extension(n);
-        if (!format) format = format_from_content(bytes);
-    }
-    if (!format)
-        throw InputError(n, 0, "unknown format: not a native, GSS or .3dg genome (give a .stg, .gss or .3dg name, or the format)");
-    switch (*format) {
-        case Format::Native: return read_native(bytes, n);
-        case Format::Gss: return read_gss(bytes, n, o.import, report);
-        case Format::Tdg: return read_3dg(bytes, n, o.import, o.tdg, report);
-    }
-    return {};
-}
-
-std::vector<uint8_t> save_genome_to_memory(const Genome& g, Format format) {
-    std::vector<uint8_t> out;
-    const ByteSink sink = [&out](const void* d, size_t size) {
-        const auto* p = static_cast<const uint8_t*>(d);
-        out.insert(out.end(), p, p + size);
-    };
-    switch (format) {
-        case Format::Native: write_native(g, sink); break;
-        case Format::Gss: write_gss(g, sink); break;
-        case Format::Tdg: write_3dg(g, sink); break;
-    }
-    return out;
 }
 
 }  // namespace st::io

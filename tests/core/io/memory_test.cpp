@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <xxhash.h>
 
 #include "core/io/error.hpp"
 #include "core/io/formats.hpp"
@@ -247,4 +248,110 @@ TEST(Memory, TemplateFromMemoryEqualsFromPath) {
     EXPECT_EQ(file.radius, molecule::builtin_template().radius);
     const std::string junk = "data_x\nloop_\n_atom_site.id\n";
     EXPECT_THROW(io::read_template(io::as_bytes(junk), "upload.cif"), io::InputError);
+}
+
+namespace {
+
+// A native buffer made by hand: metadata text and raw sections, with correct
+// checksums, so that each case reaches the check behind the checksums.
+struct RawSection {
+    uint32_t kind, level;
+    std::vector<uint8_t> data;
+};
+
+std::vector<uint8_t> craft(const std::string& meta, const std::vector<RawSection>& sections) {
+    using namespace io::native_layout;
+    std::vector<RawSection> all = {{kMeta, 0, {meta.begin(), meta.end()}}};
+    all.insert(all.end(), sections.begin(), sections.end());
+    std::vector<Section> table(all.size());
+    uint64_t off = align_up(sizeof(Header) + table.size() * sizeof(Section));
+    for (size_t i = 0; i < all.size(); ++i) {
+        table[i] = {all[i].kind, all[i].level, off, all[i].data.size(), XXH3_64bits(all[i].data.data(), all[i].data.size())};
+        off = align_up(off + all[i].data.size());
+    }
+    Header h{};
+    std::memcpy(h.magic, kMagic, 8);
+    h.version = io::kNativeVersion;
+    h.endian = kEndian;
+    h.section_count = static_cast<uint32_t>(table.size());
+    h.file_size = off;
+    h.table_checksum = XXH3_64bits(table.data(), table.size() * sizeof(Section));
+    h.header_checksum = XXH3_64bits(&h, 40);
+    std::vector<uint8_t> out(off, 0);
+    std::memcpy(out.data(), &h, sizeof h);
+    std::memcpy(out.data() + sizeof h, table.data(), table.size() * sizeof(Section));
+    for (size_t i = 0; i < all.size(); ++i)
+        if (!all[i].data.empty()) std::memcpy(out.data() + table[i].offset, all[i].data.data(), all[i].data.size());
+    return out;
+}
+
+std::string native_message(const std::vector<uint8_t>& b) {
+    try {
+        io::read_native(b, "crafted.stg");
+    } catch (const io::InputError& e) {
+        return e.what();
+    } catch (const std::exception& e) {
+        return std::string("not an InputError: ") + e.what();
+    }
+    return "no error";
+}
+
+std::string one_level_meta(const std::string& count, const std::string& radius = "1.0") {
+    return R"({"assembly":"hg38","level_count":1,"levels":[{"count":)" + count + R"(,"uniform_radius":)" + radius +
+           R"(}],"chromosomes":[]})";
+}
+
+}  // namespace
+
+// Regressions: each of these reached undefined behaviour or an allocation of
+// exabytes (std::length_error or bad_alloc instead of InputError) before the
+// reader checked them.
+TEST(Memory, NativeMetadataCannotOverflowOrAllocateFromACount) {
+    using namespace io::native_layout;
+    const std::vector<uint8_t> four(4, 0);
+    // count * 4 wraps to 4 bytes: used to match the section and resize to 2^62 elements.
+    EXPECT_NE(native_message(craft(one_level_meta("4611686018427387905"), {{kStart, 0, four}})).find("level count is not an integer from 0 to"),
+              std::string::npos);
+    EXPECT_NE(native_message(craft(one_level_meta("-1"), {})).find("level count is not an integer"), std::string::npos);
+    EXPECT_NE(native_message(craft(one_level_meta("1.5"), {})).find("level count is not an integer"), std::string::npos);
+    // A float cast of 1e300 is undefined behaviour.
+    EXPECT_NE(native_message(craft(one_level_meta("0", "1e300"), {})).find("uniform_radius is out of range"), std::string::npos);
+    const std::string m = native_message(craft(one_level_meta("0"), {{kStart, 0, {}}, {kStart, 0, {}}}));
+    EXPECT_NE(m.find("appears twice"), std::string::npos) << m;
+    EXPECT_EQ(m.rfind("crafted.stg: byte ", 0), 0u) << m;
+    // Bounds on the finest level (compute_bounds never writes them).
+    const std::vector<uint8_t> one_pos(12, 0), one_u32(4, 0), one_f(4, 0);
+    const std::string meta1 = R"({"assembly":"","level_count":1,"levels":[{"count":1,"uniform_radius":1.0}],)"
+                              R"("chromosomes":[{"name":"chr1","copy":0,"copy_index":0,"length":10}]})";
+    const std::vector<RawSection> ok = {{kPos, 0, one_pos}, {kStart, 0, one_u32}, {kEnd, 0, {10, 0, 0, 0}}};
+    EXPECT_EQ(native_message(craft(meta1, ok)), "no error");
+    auto with_bounds = ok;
+    with_bounds.push_back({kBoundCentre, 0, one_pos});
+    with_bounds.push_back({kBoundRadius, 0, one_f});
+    EXPECT_NE(native_message(craft(meta1, with_bounds)).find("bounds incomplete"), std::string::npos);
+}
+
+// Regressions of the template reader: a first DNA chain without heavy atoms
+// read before the start of the nucleotide array; a coordinate of 1e300 was
+// cast to float (undefined behaviour).
+TEST(Memory, MalformedTemplatesFailWithAReason) {
+    const std::string dir = std::string(ST_TEST_DATA) + "/malformed/";
+    auto message = [](const std::string& path) -> std::string {
+        try {
+            molecule::load_template(path);
+        } catch (const io::InputError& e) {
+            return e.what();
+        }
+        return "no error";
+    };
+    EXPECT_EQ(message(dir + "no_heavy_atoms.pdb"), dir + "no_heavy_atoms.pdb: DNA chain I has no nucleotide with heavy atoms");
+    const std::string m = message(dir + "huge_coordinate.cif");
+    EXPECT_EQ(m.rfind(dir + "huge_coordinate.cif: atom O5' of residue DA 1 in chain I: coordinates out of range", 0), 0u) << m;
+    const auto bytes = file_bytes(dir + "no_heavy_atoms.pdb");
+    try {
+        io::read_template(bytes, "upload.pdb");
+        FAIL();
+    } catch (const io::InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("upload.pdb: ", 0), 0u) << e.what();
+    }
 }

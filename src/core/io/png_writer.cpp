@@ -1,10 +1,9 @@
-#include "core/io/png.hpp"
-
-#include <stb_image.h>
+// PNG writer (stb_image_write), through a temporary file.
 #include <stb_image_write.h>
+#include <stdexcept>
 
 #include "core/io/atomic_file.hpp"
-#include "core/io/error.hpp"
+#include "core/io/png.hpp"
 
 namespace st::io {
 
@@ -14,14 +13,6 @@ void write_png(const std::string& path, int width, int height, const std::vector
     if (!stbi_write_png_to_func(sink, &f, width, height, 4, rgba.data(), width * 4))
         throw std::runtime_error(path + ": PNG encoding failed");
     f.commit();
-}
-
-void read_png(const std::string& path, int& width, int& height, std::vector<uint8_t>& rgba) {
-    int n = 0;
-    unsigned char* data = stbi_load(path.c_str(), &width, &height, &n, 4);
-    if (!data) throw InputError(path, 0, std::string("cannot read PNG: ") + stbi_failure_reason());
-    rgba.assign(data, data + static_cast<size_t>(width) * height * 4);
-    stbi_image_free(data);
 }
 
 }  // namespace st::io
