@@ -355,3 +355,14 @@ TEST(Memory, MalformedTemplatesFailWithAReason) {
         EXPECT_EQ(std::string(e.what()).rfind("upload.pdb: ", 0), 0u) << e.what();
     }
 }
+
+TEST(Memory, LoadGenomeFromAFileWithoutExtensionGoesByContent) {
+    const std::string src = std::string(ST_TEST_DATA) + "/3dg/dipc_excerpt.3dg";
+    const std::string p = test::temp_path("cell_without_extension");
+    {
+        const auto b = file_bytes(src);
+        std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+    }
+    io::ImportReport r1, r2;
+    test::expect_same_genome(io::read_3dg(src, {}, {}, r1), io::load_genome(p, std::nullopt, {}, r2), 0.f);
+}
