@@ -347,6 +347,20 @@ TEST(Memory, MalformedTemplatesFailWithAReason) {
     EXPECT_EQ(message(dir + "no_heavy_atoms.pdb"), dir + "no_heavy_atoms.pdb: DNA chain I has no nucleotide with heavy atoms");
     const std::string m = message(dir + "huge_coordinate.cif");
     EXPECT_EQ(m.rfind(dir + "huge_coordinate.cif: atom O5' of residue DA 1 in chain I: coordinates out of range", 0), 0u) << m;
+    // A fuzz find: gemmi 0.5 reads past the end of an SSBOND record of 73
+    // columns and its newline (ASan: heap-buffer-overflow). The reader hands
+    // gemmi only atom, model and end records now, so the file reads like the
+    // one without that record.
+    const auto with_ssbond = molecule::load_template(std::string(ST_TEST_DATA) + "/pdb/1aoi_trimmed_short_ssbond.pdb");
+    const auto without = molecule::load_template(std::string(ST_TEST_DATA) + "/pdb/1aoi_trimmed.pdb");
+    EXPECT_EQ(with_ssbond.dna_atoms.size(), without.dna_atoms.size());
+    EXPECT_EQ(with_ssbond.protein_atoms.size(), without.protein_atoms.size());
+    EXPECT_EQ(with_ssbond.radius, without.radius);
+    // A fuzz find: gemmi 0.5 converts integers with signed overflow (UBSan)
+    // from 10 digits on; such values are refused before it converts them.
+    const std::string mi = message(dir + "huge_integer.cif");
+    EXPECT_NE(mi.find("has 11 digits: too large a number for a structure file"), std::string::npos) << mi;
+    EXPECT_EQ(mi.rfind(dir + "huge_integer.cif:", 0), 0u) << mi;
     const auto bytes = file_bytes(dir + "no_heavy_atoms.pdb");
     try {
         io::read_template(bytes, "upload.pdb");
