@@ -5,8 +5,9 @@
 //
 // The memory reader and writer are in st_core (native_reader.cpp,
 // native_writer.cpp); the path-based ones are in st_io_files
-// (file_readers.cpp, file_writers.cpp): the file is mapped and handed to the
-// memory reader, or the memory writer's bytes go through an AtomicFile.
+// (file_readers.cpp, file_writers.cpp): the file reader shares the memory
+// reader's checks (native_format.hpp: Source) but preads the sections
+// straight into the arrays; the memory writer's bytes go through an AtomicFile.
 #pragma once
 
 #include <cstdint>
