@@ -236,7 +236,14 @@ std::string pdb_template_records(const char* data, size_t size) {
         const size_t nl = all.find('\n', at);
         const size_t end = nl == std::string_view::npos ? all.size() : nl + 1;
         const std::string_view line = all.substr(at, end - at);
-        if (template_record(line)) out += line;
+        if (template_record(line)) {
+            // At most the 80 columns of a PDB record: gemmi splits a line
+            // longer than 120 into records, so the rest of a long ATOM line
+            // could be read as an SSBOND (another fuzz find).
+            std::string_view rec = line.substr(0, std::min<size_t>(line.find_first_of("\r\n"), 80));
+            out += rec;
+            out += '\n';
+        }
         at = end;
     }
     return out;

@@ -356,6 +356,14 @@ TEST(Memory, MalformedTemplatesFailWithAReason) {
     EXPECT_EQ(with_ssbond.dna_atoms.size(), without.dna_atoms.size());
     EXPECT_EQ(with_ssbond.protein_atoms.size(), without.protein_atoms.size());
     EXPECT_EQ(with_ssbond.radius, without.radius);
+    // The campaign's third find, as libFuzzer wrote it: gemmi again reached
+    // a connection record (through the rest of a long line); records are cut
+    // to 80 columns now. A template or an InputError, nothing else (ASan
+    // builds would see the overflow).
+    try {
+        molecule::load_template(dir + "gemmi_conn_overflow.pdb");
+    } catch (const io::InputError&) {
+    }
     // A fuzz find: gemmi 0.5 converts integers with signed overflow (UBSan)
     // from 10 digits on; such values are refused before it converts them.
     const std::string mi = message(dir + "huge_integer.cif");
