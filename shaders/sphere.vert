@@ -16,7 +16,7 @@ uniform int u_colouring;    // 0 single, 1 chromosome (2, 3: template layers onl
 uniform int u_colouring_to;
 uniform float u_colour_mix;
 uniform vec3 u_single;
-uniform sampler2D u_palette; // one texel per palette entry (the chromosome)
+uniform vec3 u_palette[128]; // 2 per chromosome: its colour, its alternate-locus shade
 uniform uvec2 u_highlight;  // [begin, end) of ids drawn lighter
 uniform float u_highlight_amount;
 uniform uvec2 u_scope;      // [begin, end) of block indices of the scope (for the end fade)
@@ -31,7 +31,7 @@ flat out vec4 v_colour;
 flat out uvec2 v_ids;
 
 vec3 colour_for(int mode, uint chrom) {
-    if (mode == 1) return texelFetch(u_palette, ivec2(int(chrom % uint(textureSize(u_palette, 0).x)), 0), 0).rgb;
+    if (mode == 1) return u_palette[chrom % 128u];
     return u_single;
 }
 

@@ -21,7 +21,7 @@ uniform int u_colouring;      // 0 single, 1 chromosome, 2 nucleotide, 3 element
 uniform int u_colouring_to;
 uniform float u_colour_mix;
 uniform vec3 u_single;
-uniform sampler2D u_palette;     // one texel per palette entry (the chromosome)
+uniform vec3 u_palette[128];     // 2 per chromosome: its colour, its alternate-locus shade
 uniform vec3 u_base_colours[6];  // A, C, G, T, N, histone protein
 uniform vec3 u_element_colours[6];  // C, N, O, P, S, other
 uniform uvec2 u_scope;        // nucleosome range of the layer (end fade, local ids)
@@ -37,7 +37,7 @@ flat out vec4 v_colour;
 flat out uvec2 v_ids;
 
 vec3 colour_for(int mode, uint chrom, int element, int base) {
-    if (mode == 1) return texelFetch(u_palette, ivec2(int(chrom % uint(textureSize(u_palette, 0).x)), 0), 0).rgb;
+    if (mode == 1) return u_palette[chrom % 128u];
     if (mode == 2) return u_base_colours[clamp(base, 0, 5)];
     if (mode == 3) return u_element_colours[clamp(element, 0, 5)];
     return u_single;

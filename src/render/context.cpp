@@ -3,6 +3,8 @@
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 #include <fmt/format.h>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
 namespace st::render {
@@ -11,6 +13,11 @@ struct HeadlessContext::Impl {
     EGLDisplay display = EGL_NO_DISPLAY;
     EGLContext context = EGL_NO_CONTEXT;
 };
+
+// eglInitialize/eglTerminate count per display: every context of this
+// process shares the surfaceless display, so only the last one terminates it.
+static std::mutex display_mutex;
+static std::map<EGLDisplay, int> display_users;
 
 static std::runtime_error egl_error(const char* what) {
     return std::runtime_error(fmt::format("EGL: {} failed (0x{:x})", what, eglGetError()));
@@ -30,6 +37,10 @@ HeadlessContext::HeadlessContext(GlApi api) : impl_(std::make_unique<Impl>()), a
     if (impl_->display == EGL_NO_DISPLAY) throw egl_error("no display");
     EGLint major = 0, minor = 0;
     if (!eglInitialize(impl_->display, &major, &minor)) throw egl_error("eglInitialize");
+    {
+        const std::lock_guard<std::mutex> lock(display_mutex);
+        ++display_users[impl_->display];
+    }
     const bool es = api == GlApi::Gles30;
     if (!eglBindAPI(es ? EGL_OPENGL_ES_API : EGL_OPENGL_API)) throw egl_error(es ? "eglBindAPI(OpenGL ES)" : "eglBindAPI(OpenGL)");
     const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, es ? EGL_OPENGL_ES3_BIT : EGL_OPENGL_BIT, EGL_NONE};
@@ -45,11 +56,19 @@ HeadlessContext::HeadlessContext(GlApi api) : impl_(std::make_unique<Impl>()), a
         throw egl_error("eglMakeCurrent (surfaceless)");
 }
 
+void HeadlessContext::make_current() const {
+    if (!eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, impl_->context)) throw egl_error("eglMakeCurrent");
+}
+
 HeadlessContext::~HeadlessContext() {
     if (impl_->display != EGL_NO_DISPLAY) {
         eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         if (impl_->context != EGL_NO_CONTEXT) eglDestroyContext(impl_->display, impl_->context);
-        eglTerminate(impl_->display);
+        const std::lock_guard<std::mutex> lock(display_mutex);
+        if (--display_users[impl_->display] <= 0) {
+            display_users.erase(impl_->display);
+            eglTerminate(impl_->display);
+        }
     }
 }
 

@@ -17,6 +17,8 @@ public:
     HeadlessContext(const HeadlessContext&) = delete;
     HeadlessContext& operator=(const HeadlessContext&) = delete;
     GlApi api() const override { return api_; }
+    // Makes this context current on the calling thread again (after another was).
+    void make_current() const;
 
 private:
     struct Impl;

@@ -35,22 +35,18 @@ struct Renderer::Impl {
     TemplatePass templates;
     SsaoPass ssao;
     CompositePass composite;
-    OutlinePass outline;
     ScreenTriangle screen;
     GpuCache gpu;
-    GLuint palette = 0;
-    std::vector<frame::Rgb> palette_data;
     size_t last_layers = 0;
     bool profile = false;
     std::chrono::steady_clock::time_point t0;
 
     Impl(const GlContext& c, frame::Viewport v)
-        : ctx(c), spheres(c.api()), templates(c.api()), ssao(c.api()), composite(c.api()), outline(c.api()) {
+        : ctx(c), spheres(c.api()), templates(c.api()), ssao(c.api()), composite(c.api()) {
         check_viewport(v);
         targets.emplace(v.width, v.height);
         check_gl("renderer setup");
     }
-    ~Impl() { glDeleteTextures(1, &palette); }
 
     void mark(FrameStats& s, int pass) {
         if (!profile) return;
@@ -58,26 +54,6 @@ struct Renderer::Impl {
         const auto t = std::chrono::steady_clock::now();
         s.pass_ms[pass] += std::chrono::duration<double, std::milli>(t - t0).count();
         t0 = t;
-    }
-
-    void bind_palette(const frame::Theme& t) {
-        if (palette && t.palette.size() == palette_data.size() &&
-            std::equal(t.palette.begin(), t.palette.end(), palette_data.begin(),
-                       [](frame::Rgb a, frame::Rgb b) { return a.r == b.r && a.g == b.g && a.b == b.b; })) {
-            glActiveTexture(GL_TEXTURE0 + kPaletteUnit);
-            glBindTexture(GL_TEXTURE_2D, palette);
-            glActiveTexture(GL_TEXTURE0);  // textures made later must not land on the palette's unit
-            return;
-        }
-        glDeleteTextures(1, &palette);
-        std::vector<float> rgba;
-        for (const auto& c : t.palette) rgba.insert(rgba.end(), {c.r, c.g, c.b, 1.0f});
-        glActiveTexture(GL_TEXTURE0 + kPaletteUnit);
-        palette = make_texture(GL_RGBA32F, GL_RGBA, GL_FLOAT, static_cast<int>(t.palette.size()), 1, GL_NEAREST);
-        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, static_cast<int>(t.palette.size()), 1, GL_RGBA, GL_FLOAT, rgba.data());
-        palette_data = t.palette;
-        glActiveTexture(GL_TEXTURE0);
-        check_gl("palette");
     }
 
     void clear_layer(const LayerTarget& g) {
@@ -95,7 +71,6 @@ struct Renderer::Impl {
         const frame::Layer& l = f.layers[li];
         const LayerTarget& g = targets->layer(li);
         clear_layer(g);
-        bind_palette(f.theme);
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
         glDisable(GL_BLEND);
@@ -120,12 +95,8 @@ struct Renderer::Impl {
             if (static_cast<size_t>(l.masked_by) >= li) throw std::logic_error("a layer is masked by a later layer");
             mask = &targets->layer(static_cast<size_t>(l.masked_by));
         }
-        composite.draw(l, g, targets->ao_texture(l.ao.divisor), mask);
+        composite.draw(l, f.theme, g, targets->ao_texture(l.ao.divisor), mask);
         mark(stats, 2);
-        if (l.outline) {
-            outline.draw(l, f.theme, g);
-            mark(stats, 3);
-        }
         glDisable(GL_BLEND);
         ++stats.layers;
     }

@@ -1,5 +1,7 @@
 #include "render/scene_uniforms.hpp"
 
+#include <algorithm>
+
 namespace st::render {
 
 SceneUniforms::SceneUniforms(const Program& p)
@@ -18,7 +20,7 @@ void SceneUniforms::set(const frame::View& v, const frame::Layer& l, const frame
     glUniform1i(colouring_to_, static_cast<int>(l.colouring_to));
     glUniform1f(colour_mix_, l.colour_mix);
     glUniform3f(single_, t.single.r, t.single.g, t.single.b);
-    glUniform1i(palette_, kPaletteUnit);
+    glUniform3fv(palette_, std::min<GLsizei>(kPaletteSize, static_cast<GLsizei>(t.palette.size())), &t.palette[0].r);
     glUniform2ui(scope_, fade.scope.begin, fade.scope.end);
     glUniform1f(fade_, fade.ends);
 }

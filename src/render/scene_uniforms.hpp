@@ -7,7 +7,11 @@
 
 namespace st::render {
 
-inline constexpr GLint kPaletteUnit = 7;  // texture unit of the palette (no pass uses 5 or more)
+// Palette entries the shaders hold (uniform vec3 u_palette[128]): two per
+// chromosome, so 64 chromosome copies have colours of their own; further
+// ones wrap. A uniform array, not a texture: llvmpipe pays per draw for a
+// texture sampled in the vertex stage (20% at the fibers level).
+inline constexpr int kPaletteSize = 128;
 
 class SceneUniforms {
 public:

@@ -35,9 +35,11 @@ CompositePass::CompositePass(GlApi api)
     : prog_(api, "screen.vert", "composite.frag"), albedo_(prog_.uniform("u_albedo")), normal_(prog_.uniform("u_normal")),
       ao_(prog_.uniform("u_ao")), ids_(prog_.uniform("u_ids")), mask_ids_(prog_.uniform("u_mask_ids")),
       use_ao_(prog_.uniform("u_use_ao")), masked_(prog_.uniform("u_masked")), flatten_(prog_.uniform("u_flatten")),
-      opacity_(prog_.uniform("u_opacity")), ao_strength_(prog_.uniform("u_ao_strength")) {}
+      opacity_(prog_.uniform("u_opacity")), ao_strength_(prog_.uniform("u_ao_strength")), outline_(prog_.uniform("u_outline")),
+      outline_colour_(prog_.uniform("u_outline_colour")) {}
 
-void CompositePass::draw(const frame::Layer& l, const LayerTarget& g, GLuint ao_texture, const LayerTarget* mask) {
+void CompositePass::draw(const frame::Layer& l, const frame::Theme& t, const LayerTarget& g, GLuint ao_texture,
+                         const LayerTarget* mask) {
     prog_.use();
     bind(0, g.albedo, albedo_);
     bind(1, g.normal, normal_);
@@ -49,21 +51,10 @@ void CompositePass::draw(const frame::Layer& l, const LayerTarget& g, GLuint ao_
     glUniform1f(flatten_, l.flatten);
     glUniform1f(opacity_, l.opacity);
     glUniform1f(ao_strength_, l.ao.strength);
+    glUniform1i(outline_, l.outline ? 1 : 0);
+    glUniform3f(outline_colour_, t.outline.r, t.outline.g, t.outline.b);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     check_gl("composite pass");
-}
-
-OutlinePass::OutlinePass(GlApi api)
-    : prog_(api, "screen.vert", "outline.frag"), albedo_(prog_.uniform("u_albedo")), colour_(prog_.uniform("u_outline_colour")),
-      opacity_(prog_.uniform("u_opacity")) {}
-
-void OutlinePass::draw(const frame::Layer& l, const frame::Theme& t, const LayerTarget& g) {
-    prog_.use();
-    bind(0, g.albedo, albedo_);
-    glUniform3f(colour_, t.outline.r, t.outline.g, t.outline.b);
-    glUniform1f(opacity_, l.opacity);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    check_gl("outline pass");
 }
 
 }  // namespace st::render

@@ -1,7 +1,8 @@
 // The full-screen passes, one class per program: SSAO from a layer's
-// normals and depth, the composite that shades a layer and blends it over
-// the frame (flattening, opacity, the mask against an earlier layer's ids),
-// and the outline around a layer's shape.
+// normals and depth, and the composite that shades a layer and blends it
+// over the frame (flattening, opacity, the mask against an earlier layer's
+// ids, the outline around the layer's shape where it has one: in the same
+// pass, since a pass of its own cost llvmpipe 7 ms a frame).
 #pragma once
 
 #include "core/frame/frame.hpp"
@@ -24,21 +25,11 @@ class CompositePass {
 public:
     explicit CompositePass(GlApi api);
     // mask: the ids of the layer this one is masked by (null: none).
-    void draw(const frame::Layer& l, const LayerTarget& g, GLuint ao_texture, const LayerTarget* mask);
+    void draw(const frame::Layer& l, const frame::Theme& t, const LayerTarget& g, GLuint ao_texture, const LayerTarget* mask);
 
 private:
     Program prog_;
-    GLint albedo_, normal_, ao_, ids_, mask_ids_, use_ao_, masked_, flatten_, opacity_, ao_strength_;
-};
-
-class OutlinePass {
-public:
-    explicit OutlinePass(GlApi api);
-    void draw(const frame::Layer& l, const frame::Theme& t, const LayerTarget& g);
-
-private:
-    Program prog_;
-    GLint albedo_, colour_, opacity_;
+    GLint albedo_, normal_, ao_, ids_, mask_ids_, use_ao_, masked_, flatten_, opacity_, ao_strength_, outline_, outline_colour_;
 };
 
 // The vertex array bound while the full-screen passes draw (screen.vert

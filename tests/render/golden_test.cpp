@@ -346,6 +346,8 @@ TEST(GlRender, GpuCopiesOfUnusedScopesAreFreed) {
 TEST(GlEs, Gles30DrawsTheSameFrames) {
     // The same shader files with the #version 300 es prologue, on an ES 3.0
     // context: the nucleus and the atoms match the desktop goldens.
+    gl();  // the desktop context first, so that it can be made current again below
+    {
     render::HeadlessContext es(render::GlApi::Gles30);
     render::Renderer r(es, {kW, kH});
     scale::ScaleParams p;
@@ -363,4 +365,6 @@ TEST(GlEs, Gles30DrawsTheSameFrames) {
             EXPECT_TRUE(hit.hit()) << gd.name;
         }
     }
+    }
+    gl().context.make_current();  // for the tests after this one in the same process
 }

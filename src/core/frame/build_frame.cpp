@@ -83,37 +83,8 @@ TemplateTables make_tables(const molecule::NucleosomeTemplate& t, uint64_t key) 
     return tt;
 }
 
-// Base codes of every template nucleotide at every nucleosome of the strand:
-// the reference's (the first DNA chain reads it from the nucleosome's start,
-// the second its antiparallel complement), else the template's own.
-std::vector<uint8_t> strand_bases(const Genome& g, Range r, const TemplateTables& t, const SequenceSource* seq) {
-    const size_t n = t.nucleotides.size();
-    std::vector<uint8_t> out(r.size() * n);
-    const size_t first = t.first_strand;
-    static const uint8_t kComplement[5] = {3, 2, 1, 0, 4};
-    for (uint32_t i = r.begin; i < r.end; ++i) {
-        uint8_t* row = out.data() + static_cast<size_t>(i - r.begin) * n;
-        if (!seq) {
-            for (size_t k = 0; k < n; ++k) row[k] = static_cast<uint8_t>(t.nucleotides[k].base);
-            continue;
-        }
-        const uint32_t chrom = chromosome_of(g, LevelId::Nucleosome, i);
-        const uint32_t start = genomic_range(g, LevelId::Nucleosome, i).begin;
-        const std::string s = seq->fetch(g.chromosomes[chrom].name, start, start + static_cast<uint32_t>(first));
-        for (size_t k = 0; k < n; ++k) {
-            if (k < first) {
-                row[k] = k < s.size() ? molecule::base_code(s[k]) : 4;
-            } else {
-                const size_t partner = first - 1 - std::min(first - 1, k - first);
-                row[k] = kComplement[partner < s.size() ? molecule::base_code(s[partner]) : 4];
-            }
-        }
-    }
-    return out;
-}
-
-StrandData make_strand(const Genome& g, Range r, const molecule::NucleosomeTemplate& t, const TemplateTables& tables,
-                       const SequenceSource* seq, bool by_loci, uint64_t key) {
+StrandData make_strand(const Genome& g, Range r, const molecule::NucleosomeTemplate& t, const SequenceSource* seq,
+                       bool by_loci, uint64_t key) {
     StrandData s;
     s.key = key;
     s.nucleosomes = r;
@@ -124,7 +95,7 @@ StrandData make_strand(const Genome& g, Range r, const molecule::NucleosomeTempl
         std::copy(std::begin(f.m), std::end(f.m), m.begin());
         s.rotations.push_back(m);
     }
-    s.bases = strand_bases(g, r, tables, seq);
+    s.bases = molecule::strand_bases(g, r, t, seq);
     s.links.key = cache_key({key, 0x4c494e4bull});  // "LINK"
     s.links.level = LevelId::Nucleosome;
     for (const auto& l : molecule::linker_dna(g, r, frames, t))
@@ -195,7 +166,7 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
     const uint64_t seq_key = a.sequence ? cache_key({std::hash<std::string>{}(a.sequence->id())}) : 0;
     const bool by_loci = p.loci_colouring > 0.5;
     const uint64_t sk = cache_key({gk, tk, seq_key, r.begin, r.end, by_loci ? 1u : 0u});
-    auto strand = cache.get<StrandData>(sk, [&] { return make_strand(g, r, t, *tables, a.sequence, by_loci, sk); });
+    auto strand = cache.get<StrandData>(sk, [&] { return make_strand(g, r, t, a.sequence, by_loci, sk); });
 
     TemplateDraw d;
     d.tables = tables;

@@ -11,21 +11,12 @@
 #include "core/plan/plan.hpp"
 #include "core/scale/params.hpp"
 
-namespace st::molecule {
-struct NucleosomeTemplate;
-}
+#include "core/molecule/template.hpp"
 
 namespace st::frame {
 
-// Nucleotide letters of a reference (a FASTA, a 2bit, bytes in memory).
-class SequenceSource {
-public:
-    virtual ~SequenceSource() = default;
-    // Bases [begin, end) of a chromosome, upper or lower case; shorter (or
-    // empty) where the reference ends or lacks the chromosome.
-    virtual std::string fetch(const std::string& chromosome, uint32_t begin, uint32_t end) const = 0;
-    virtual std::string id() const = 0;  // names the source in cache keys
-};
+// Nucleotide letters of a reference (molecule::SequenceSource).
+using SequenceSource = molecule::SequenceSource;
 
 // What a frame draws besides the genome: the nucleosome template (null: the
 // nucleotide and atom layers are skipped, with a note) and the reference.

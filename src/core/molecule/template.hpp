@@ -70,17 +70,23 @@ std::vector<LinkerSphere> linker_dna(const Genome& g, Range nucleosomes, const s
 
 }  // namespace st::molecule
 
-namespace st::io {
-class Fasta;
-}
-
 namespace st::molecule {
+
+// Nucleotide letters of a reference (a FASTA, a 2bit, bytes in memory).
+class SequenceSource {
+public:
+    virtual ~SequenceSource() = default;
+    // Bases [begin, end) of a chromosome, upper or lower case; shorter (or
+    // empty) where the reference ends or lacks the chromosome.
+    virtual std::string fetch(const std::string& chromosome, uint32_t begin, uint32_t end) const = 0;
+    virtual std::string id() const = 0;  // names the source in cache keys
+};
 
 // Base of every template nucleotide at every nucleosome of a range, as codes
 // A=0, C=1, G=2, T=3, other=4, row-major (nucleosome, nucleotide). With a
-// FASTA, the first strand reads the reference from the nucleosome's start,
-// the second its complement; without one, the template's own sequence.
-std::vector<uint8_t> strand_bases(const Genome& g, Range nucleosomes, const NucleosomeTemplate& t, const io::Fasta* fasta);
+// reference, the first strand reads it from the nucleosome's start, the
+// second its complement; without one, the template's own sequence.
+std::vector<uint8_t> strand_bases(const Genome& g, Range nucleosomes, const NucleosomeTemplate& t, const SequenceSource* seq);
 uint8_t base_code(char b);
 
 }  // namespace st::molecule

@@ -139,6 +139,12 @@ TEST(Template, NucleotideLettersFromAFasta) {
     const auto fa = dir / "tiny.fa";
     std::filesystem::copy_file(ST_TEST_DATA "/fasta/tiny.fa", fa, std::filesystem::copy_options::overwrite_existing);
     const io::Fasta fasta(fa.string());
+    struct FastaSource : SequenceSource {
+        const io::Fasta& f;
+        explicit FastaSource(const io::Fasta& x) : f(x) {}
+        std::string fetch(const std::string& c, uint32_t b, uint32_t e) const override { return f.fetch(c, b, e); }
+        std::string id() const override { return f.path(); }
+    } source(fasta);
     const std::string head = fasta.fetch("chr21", 0, 10);
     ASSERT_EQ(head.size(), 10u);
     EXPECT_EQ(fasta.fetch("21", 0, 10), head);
@@ -149,7 +155,7 @@ TEST(Template, NucleotideLettersFromAFasta) {
     o.only = {"chr21"};
     const Genome g = synth::generate(o);
     const auto& t = builtin_template();
-    const auto codes = strand_bases(g, {0, 2}, t, &fasta);
+    const auto codes = strand_bases(g, {0, 2}, t, &source);
     ASSERT_EQ(codes.size(), 2 * t.nucleotides.size());
     const std::string ref = fasta.fetch("chr21", 0, 146);
     for (size_t k = 0; k < 146; ++k) EXPECT_EQ(codes[k], base_code(ref[k]));
