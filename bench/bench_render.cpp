@@ -50,10 +50,12 @@ void BM_Frame(benchmark::State& st) {
     const auto plan = plan::build_plan(human(), s, 0, focus, p);
     auto& r = gl().renderer;
     render::FrameStats stats = gl().draw(plan, p);  // uploads this scope once
-    r.read_image();
+    render::Image img;
+    r.read_image(img);
     for (auto _ : st) {
         stats = gl().draw(plan, p);
-        benchmark::DoNotOptimize(r.read_image().rgba.data());  // read-back waits for the frame
+        r.read_image(img);  // the read-back waits for the frame
+        benchmark::DoNotOptimize(img.rgba.data());
     }
     st.counters["spheres"] = static_cast<double>(stats.spheres);
     st.counters["layers"] = stats.layers;
@@ -73,10 +75,12 @@ void BM_TourFrames(benchmark::State& st) {
     const int frames = 70;
     const double to = static_cast<double>(st.range(0));
     for (int f = 0; f < frames; ++f) gl().draw(plan::build_plan(human(), to * f / (frames - 1), 0, focus, p), p);  // warm uploads
+    render::Image img;
     for (auto _ : st) {
         for (int f = 0; f < frames; ++f) {
             gl().draw(plan::build_plan(human(), to * f / (frames - 1), 0, focus, p), p);
-            benchmark::DoNotOptimize(r.read_image().rgba.data());
+            r.read_image(img);
+            benchmark::DoNotOptimize(img.rgba.data());
         }
     }
     st.counters["fps"] = benchmark::Counter(frames, benchmark::Counter::kIsIterationInvariantRate);

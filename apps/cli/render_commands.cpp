@@ -137,17 +137,18 @@ RepeatTimes time_frames(Scene& scene, const plan::RenderPlan& p, const scale::Sc
     RepeatTimes t;
     using clock = std::chrono::steady_clock;
     auto ms = [](clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); };
+    render::Image img;
     for (int i = 0; i < n; ++i) {
         const auto a = clock::now();
         scene.draw(p, params);
-        scene.renderer().read_image();  // the read-back waits for the frame
+        scene.renderer().read_image(img);  // the read-back waits for the frame
         t.frame_ms.push_back(ms(clock::now() - a));
         t.build_ms.push_back(ms(scene.last_build()));
     }
     scene.renderer().set_profiling(true);
     for (int i = 0; i < n; ++i) {
         const auto stats = scene.draw(p, params);
-        scene.renderer().read_image();
+        scene.renderer().read_image(img);
         t.pass_ms.push_back({stats.pass_ms[0], stats.pass_ms[1], stats.pass_ms[2], stats.pass_ms[3], stats.pass_ms[4]});
     }
     scene.renderer().set_profiling(false);
@@ -273,13 +274,14 @@ void add_tour(CLI::App& app, Action& action) {
                 std::filesystem::create_directories(*out);
             }
             ProgressBar bar(fmt::format("rendering {} frames", frames));
+            render::Image img;  // one buffer for every frame
             for (int f = 0; f < frames; ++f) {
                 // Constant zoom speed (scale is log-distance), eased at both ends.
                 const double u = frames > 1 ? static_cast<double>(f) / (frames - 1) : 0.0;
                 const double e = u * u * (3 - 2 * u);
                 const auto p = plan::build_plan(g, s0 + (s1 - s0) * e, v->offset, focus, v->params);
                 scene.draw(p, v->params);
-                const auto img = r.read_image();
+                r.read_image(img);
                 if (pipe) {
                     if (std::fwrite(img.rgba.data(), 1, img.rgba.size(), pipe) != img.rgba.size()) {
                         ::pclose(pipe);

@@ -38,6 +38,7 @@ struct Renderer::Impl {
     ScreenTriangle screen;
     GpuCache gpu;
     size_t last_layers = 0;
+    std::vector<uint8_t> row;  // scratch for flipping the read-back
     bool profile = false;
     std::chrono::steady_clock::time_point t0;
 
@@ -139,17 +140,31 @@ FrameStats Renderer::draw(const frame::Frame& f) {
 }
 
 Image Renderer::read_image() {
-    Image img{width(), height(), std::vector<uint8_t>(static_cast<size_t>(width()) * height() * 4)};
+    Image img;
+    read_image(img);
+    return img;
+}
+
+void Renderer::read_image(Image& img) {
+    img.width = width();
+    img.height = height();
+    const size_t row = static_cast<size_t>(width()) * 4;
+    img.rgba.resize(row * static_cast<size_t>(height()));
     glBindFramebuffer(GL_READ_FRAMEBUFFER, impl_->targets->frame_fbo());
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    std::vector<uint8_t> tmp(img.rgba.size());
-    glReadPixels(0, 0, width(), height(), GL_RGBA, GL_UNSIGNED_BYTE, tmp.data());
+    glReadPixels(0, 0, width(), height(), GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
     check_gl("read image");
-    const size_t row = static_cast<size_t>(width()) * 4;
-    for (int y = 0; y < height(); ++y)
-        std::copy_n(tmp.data() + static_cast<size_t>(height() - 1 - y) * row, row, img.rgba.data() + static_cast<size_t>(y) * row);
-    return img;
+    // GL's rows run bottom up: swap them in place.
+    std::vector<uint8_t>& tmp = impl_->row;
+    tmp.resize(row);
+    for (int y = 0; y < height() / 2; ++y) {
+        uint8_t* a = img.rgba.data() + static_cast<size_t>(y) * row;
+        uint8_t* b = img.rgba.data() + static_cast<size_t>(height() - 1 - y) * row;
+        std::copy_n(a, row, tmp.data());
+        std::copy_n(b, row, a);
+        std::copy_n(tmp.data(), row, b);
+    }
 }
 
 frame::PixelIds Renderer::pixel_ids(int x, int y) {

@@ -46,6 +46,9 @@ public:
     // Draws one frame (whose viewport must be the renderer's); throws GlError on any GL error.
     FrameStats draw(const frame::Frame& f);
     Image read_image();
+    // The same into `out`, reusing its memory (a tour or a viewer reads every
+    // frame: fresh 4 MB buffers each time cost this VM a page fault per 4 KB).
+    void read_image(Image& out);
     // The ids each layer of the last frame wrote at a pixel (top row first),
     // for frame::resolve_pick.
     frame::PixelIds pixel_ids(int x, int y);
