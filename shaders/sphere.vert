@@ -42,7 +42,8 @@ void main() {
     float r = a_sphere.w;
     v_centre = c;
     v_radius = r;
-    vec3 col = mix(colour_for(u_colouring, a_ids.y), colour_for(u_colouring_to, a_ids.y), u_colour_mix);
+    vec3 col = colour_for(u_colouring, a_ids.y);
+    if (u_colour_mix > 0.0) col = mix(col, colour_for(u_colouring_to, a_ids.y), u_colour_mix);  // only while colours change
     if (id >= u_highlight.x && id < u_highlight.y) col = mix(col, vec3(1.0), u_highlight_amount);
     float alpha = 1.0;
     if (u_fade > 0.0) {

@@ -58,7 +58,8 @@ void main() {
     int base = 5;  // histone protein
     if (t1.y >= 0.0)
         base = int(texelFetch(u_bases, ivec2(int(t1.y + 0.5), int(a_ids.x - u_scope.x)), 0).r * 255.0 + 0.5);
-    vec3 col = mix(colour_for(u_colouring, a_ids.y, element, base), colour_for(u_colouring_to, a_ids.y, element, base), u_colour_mix);
+    vec3 col = colour_for(u_colouring, a_ids.y, element, base);
+    if (u_colour_mix > 0.0) col = mix(col, colour_for(u_colouring_to, a_ids.y, element, base), u_colour_mix);  // only while colours change
     float alpha = 1.0;
     if (u_fade > 0.0) {
         float from_start = float(a_ids.x - u_scope.x), to_end = float(u_scope.y - 1u - a_ids.x);
