@@ -5,6 +5,7 @@
 // This translation unit is compiled as C++17 (library st_template_io): the
 // headers of gemmi 0.5 do not compile with clang in C++20, and the fuzz
 // build uses clang.
+#include "core/util/d3.hpp"
 #include "core/io/template_reader.hpp"
 
 #include <algorithm>
@@ -25,18 +26,10 @@ using molecule::NucleosomeTemplate;
 using molecule::TemplateAtom;
 using molecule::TemplateNucleotide;
 
-struct D3 {
-    double x = 0, y = 0, z = 0;
-};
-D3 operator-(D3 a, D3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-D3 operator+(D3 a, D3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-D3 operator*(D3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
-double dot(D3 a, D3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-D3 cross(D3 a, D3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-D3 unit(D3 a) {
-    const double n = std::sqrt(dot(a, a));
-    return n > 0 ? a * (1 / n) : D3{1, 0, 0};
-}
+using util::D3;
+using util::cross;
+using util::dot;
+using util::unit;
 
 // Eigenvector of the smallest eigenvalue of a symmetric 3x3 matrix (Jacobi).
 D3 smallest_axis(double a[3][3]) {

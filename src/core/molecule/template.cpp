@@ -7,23 +7,16 @@
 #include <fmt/format.h>
 
 #include "core/io/template_reader.hpp"
+#include "core/util/d3.hpp"
 #include "core/util/embedded_data.hpp"
 
 namespace st::molecule {
 namespace {
 
-struct D3 {
-    double x = 0, y = 0, z = 0;
-};
-D3 operator-(D3 a, D3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-D3 operator+(D3 a, D3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-D3 operator*(D3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
-double dot(D3 a, D3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-D3 cross(D3 a, D3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-D3 unit(D3 a) {
-    const double n = std::sqrt(dot(a, a));
-    return n > 0 ? a * (1 / n) : D3{1, 0, 0};
-}
+using util::D3;
+using util::cross;
+using util::dot;
+using util::unit;
 
 }  // namespace
 
