@@ -234,7 +234,12 @@ std::string pdb_template_records(const char* data, size_t size) {
             // longer than 120 into records, so the rest of a long ATOM line
             // could be read as an SSBOND (another fuzz find).
             std::string_view rec = line.substr(0, std::min<size_t>(line.find_first_of("\r\n"), 80));
-            out += rec;
+            // Printable ASCII only, as the format says: gemmi ends a line at a
+            // NUL and stops skipping the rest of a long line at a NUL or a byte
+            // above 127, so what follows such a byte became a record of its
+            // own (a LINK inside an ATOM line: another fuzz find,
+            // tests/data/malformed/gemmi_conn_overflow_2.pdb).
+            for (char c : rec) out += (c >= ' ' && c <= '~') ? c : ' ';
             out += '\n';
         }
         at = end;

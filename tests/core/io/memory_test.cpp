@@ -364,6 +364,28 @@ TEST(Memory, MalformedTemplatesFailWithAReason) {
         molecule::load_template(dir + "gemmi_conn_overflow.pdb");
     } catch (const io::InputError&) {
     }
+    // The fourth, after 4.7 million inputs of a later run: a NUL or a byte
+    // above 127 in an atom line made gemmi read what followed as a LINK
+    // record. Records reach gemmi as printable ASCII now.
+    try {
+        molecule::load_template(dir + "gemmi_conn_overflow_2.pdb");
+    } catch (const io::InputError&) {
+    }
+    {
+        std::vector<uint8_t> text = file_bytes(std::string(ST_TEST_DATA) + "/pdb/1aoi_trimmed.pdb");
+        const std::string_view view(reinterpret_cast<const char*>(text.data()), text.size());
+        const size_t atom = view.find("\nATOM");
+        ASSERT_NE(atom, std::string::npos);
+        const size_t eol = view.find('\n', atom + 1);
+        ASSERT_EQ(eol - atom, 79u);  // 78 columns and the newline
+        // Columns 79-80 (the charge, unused by a template): a NUL and a byte
+        // above 127, then the next line.
+        const uint8_t charge[] = {0, 0xcf};
+        text.insert(text.begin() + static_cast<std::ptrdiff_t>(eol), std::begin(charge), std::end(charge));
+        const auto dirty = io::read_template(text, "dirty.pdb");
+        EXPECT_EQ(dirty.dna_atoms.size(), without.dna_atoms.size());
+        EXPECT_EQ(dirty.protein_atoms.size(), without.protein_atoms.size());
+    }
     // A fuzz find: gemmi 0.5 converts integers with signed overflow (UBSan)
     // from 10 digits on; such values are refused before it converts them.
     const std::string mi = message(dir + "huge_integer.cif");
