@@ -14,9 +14,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/io/formats.hpp"
-#include "core/io/fasta.hpp"
 #include "core/io/png.hpp"
-#include "core/molecule/template.hpp"
 #include "core/plan/plan.hpp"
 #include "core/plan/plan_json.hpp"
 #include "core/synth/generator.hpp"
@@ -123,7 +121,7 @@ void add_plan(CLI::App& app, Action& action) {
 // from N more frames timed pass by pass (glFinish after each).
 struct RepeatTimes {
     std::vector<double> frame_ms, build_ms;
-    std::vector<std::array<double, 5>> pass_ms;
+    std::vector<std::array<double, render::kPassCount>> pass_ms;
 };
 
 double median(std::vector<double> v) {
@@ -149,16 +147,17 @@ RepeatTimes time_frames(Scene& scene, const plan::RenderPlan& p, const scale::Sc
     for (int i = 0; i < n; ++i) {
         const auto stats = scene.draw(p, params);
         scene.renderer().read_image(img);
-        t.pass_ms.push_back({stats.pass_ms[0], stats.pass_ms[1], stats.pass_ms[2], stats.pass_ms[3], stats.pass_ms[4]});
+        std::array<double, render::kPassCount> row{};
+        std::copy(std::begin(stats.pass_ms), std::end(stats.pass_ms), row.begin());
+        t.pass_ms.push_back(row);
     }
     scene.renderer().set_profiling(false);
     return t;
 }
 
 void print_times(const RepeatTimes& t, const plan::RenderPlan& p, int w, int h, uint64_t spheres, bool json) {
-    static const char* kPasses[5] = {"spheres", "ssao", "composite", "outline", "other"};
-    std::array<double, 5> pass{};
-    for (int k = 0; k < 5; ++k) {
+    std::array<double, render::kPassCount> pass{};
+    for (int k = 0; k < render::kPassCount; ++k) {
         std::vector<double> v;
         for (const auto& f : t.pass_ms) v.push_back(f[static_cast<size_t>(k)]);
         pass[static_cast<size_t>(k)] = median(v);
@@ -172,8 +171,8 @@ void print_times(const RepeatTimes& t, const plan::RenderPlan& p, int w, int h, 
         nlohmann::json j = {{"scale", p.scale}, {"level", std::string(scale::info(p.level).name)}, {"width", w}, {"height", h},
                             {"frames", t.frame_ms.size()}, {"spheres", spheres}, {"median_ms", med}, {"min_ms", lo},
                             {"max_ms", hi}, {"frame_layer_median_ms", median(t.build_ms)}, {"frame_ms", t.frame_ms}};
-        for (int k = 0; k < 5; ++k) {
-            j["passes"][kPasses[k]] = {{"median_ms", pass[static_cast<size_t>(k)]},
+        for (int k = 0; k < render::kPassCount; ++k) {
+            j["passes"][render::kPassNames[k]] = {{"median_ms", pass[static_cast<size_t>(k)]},
                                        {"share", pass_sum > 0 ? pass[static_cast<size_t>(k)] / pass_sum : 0}};
         }
         std::cout << j.dump(2) << "\n";
@@ -182,8 +181,8 @@ void print_times(const RepeatTimes& t, const plan::RenderPlan& p, int w, int h, 
     std::cout << fmt::format("{} frames of {}x{} at scale {:.2f} ({}), {} spheres: median {:.1f} ms, min {:.1f}, max {:.1f} "
                              "(frame layer {:.2f} ms)\n",
                              t.frame_ms.size(), w, h, p.scale, scale::info(p.level).name, spheres, med, lo, hi, median(t.build_ms));
-    for (int k = 0; k < 5; ++k)
-        std::cout << fmt::format("  {:<10} {:7.1f} ms  {:5.1f}%\n", kPasses[k], pass[static_cast<size_t>(k)],
+    for (int k = 0; k < render::kPassCount; ++k)
+        std::cout << fmt::format("  {:<10} {:7.1f} ms  {:5.1f}%\n", render::kPassNames[k], pass[static_cast<size_t>(k)],
                                  pass_sum > 0 ? 100 * pass[static_cast<size_t>(k)] / pass_sum : 0.0);
 }
 
@@ -325,15 +324,9 @@ void add_frame(CLI::App& app, Action& action) {
         action = [v, s, w, h, json] {
             const Genome g = load_source(v->source);
             const auto p = plan::build_plan(g, s, v->offset, focus_for(g, *v), v->params);
-            molecule::NucleosomeTemplate own;
-            frame::Assets assets;
-            assets.nucleosome_template = &molecule::builtin_template();
-            if (!v->template_file.empty()) {
-                own = molecule::load_template(v->template_file);
-                assets.nucleosome_template = &own;
-            }
+            const SceneAssets assets(v->template_file, v->fasta_file);
             frame::FrameCache cache;
-            const frame::Frame f = frame::build_frame(g, p, v->params, assets, {w, h}, cache);
+            const frame::Frame f = frame::build_frame(g, p, v->params, assets.get(), {w, h}, cache);
             if (*json) {
                 std::cout << frame::to_json(f, g) << "\n";
                 return 0;

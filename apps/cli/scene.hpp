@@ -7,15 +7,11 @@
 #include <memory>
 #include <string>
 
+#include "assets.hpp"
 #include "core/frame/build_frame.hpp"
-#include "core/molecule/template.hpp"
 #include "core/plan/plan.hpp"
 #include "render/context.hpp"
 #include "render/renderer.hpp"
-
-namespace st::io {
-class Fasta;
-}
 
 namespace st::cli {
 
@@ -32,13 +28,10 @@ public:
 
 private:
     const Genome& genome_;
-    molecule::NucleosomeTemplate own_template_;
-    std::unique_ptr<io::Fasta> fasta_;
-    std::unique_ptr<frame::SequenceSource> sequence_;
+    SceneAssets assets_;
     render::HeadlessContext context_;
     render::Renderer renderer_;
     frame::FrameCache cache_;
-    frame::Assets assets_;
     frame::Frame frame_;
     std::chrono::steady_clock::duration build_{};
     bool profile_env_ = false;  // ST_RENDER_PROFILE=1: print each frame's passes

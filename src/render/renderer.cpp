@@ -49,7 +49,7 @@ struct Renderer::Impl {
         check_gl("renderer setup");
     }
 
-    void mark(FrameStats& s, int pass) {
+    void mark(FrameStats& s, Pass pass) {
         if (!profile) return;
         glFinish();
         const auto t = std::chrono::steady_clock::now();
@@ -77,12 +77,12 @@ struct Renderer::Impl {
         glDisable(GL_BLEND);
         stats.spheres += spheres.draw(f.view, l, f.theme, gpu, stats.draws);
         stats.spheres += templates.draw(f.view, l, f.theme, gpu, stats.draws);
-        mark(stats, 0);
+        mark(stats, kPassSpheres);
         glDisable(GL_DEPTH_TEST);
         screen.bind();
         if (l.ao.enabled) {
             ssao.draw(f.view, l.ao, g, *targets);
-            mark(stats, 1);
+            mark(stats, kPassSsao);
         }
         glBindFramebuffer(GL_FRAMEBUFFER, targets->frame_fbo());
         // Blending only where the layer is see-through (a fade, an end fade).
@@ -97,7 +97,7 @@ struct Renderer::Impl {
             mask = &targets->layer(static_cast<size_t>(l.masked_by));
         }
         composite.draw(l, f.theme, g, targets->ao_texture(l.ao.divisor), mask);
-        mark(stats, 2);
+        mark(stats, kPassComposite);
         glDisable(GL_BLEND);
         ++stats.layers;
     }
@@ -135,7 +135,7 @@ FrameStats Renderer::draw(const frame::Frame& f) {
     m.gpu.end_frame();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     check_gl("frame");
-    m.mark(stats, 4);
+    m.mark(stats, kPassOther);
     return stats;
 }
 

@@ -21,11 +21,15 @@ struct Image {
     std::vector<uint8_t> rgba;  // top row first
 };
 
+// The timed parts of a frame (the outline is drawn by the composite pass).
+enum Pass { kPassSpheres, kPassSsao, kPassComposite, kPassOther, kPassCount };
+inline constexpr const char* kPassNames[kPassCount] = {"spheres", "ssao", "composite", "other"};
+
 struct FrameStats {
     uint64_t spheres = 0;  // instances submitted
     int layers = 0;
     int draws = 0;         // instanced draw calls
-    double pass_ms[5] = {};  // spheres, SSAO, composite, outline, other (only with profiling on)
+    double pass_ms[kPassCount] = {};  // per Pass, ms (only with profiling on)
 };
 
 struct GpuStats {

@@ -3,10 +3,15 @@
 #include <fmt/format.h>
 #include <vector>
 
+#include "core/frame/cache.hpp"
 #include "render/targets.hpp"
 
 namespace st::render {
 namespace {
+
+// Tags that make the two tables' GPU cache keys from the template's key.
+constexpr uint64_t kNucleotideTableTag = 0x4e55434cull;  // "NUCL"
+constexpr uint64_t kAtomTableTag = 0x41544f4dull;        // "ATOM"
 
 // Row 0: xyz, radius; row 1: colour index, nucleotide (-1: none), base code, atomic number.
 GLuint table_texture(const std::vector<frame::TemplateItem>& items, size_t& bytes) {
@@ -53,7 +58,7 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
         const auto& items = d.atoms ? tt.atoms : tt.nucleotides;
         if (static_cast<GLint>(items.size()) > max_texture_)
             throw GlError(fmt::format("template of {} spheres exceeds the texture size {}", items.size(), max_texture_));
-        const GLuint table = gpu.texture(tt.key ^ (d.atoms ? 0xA7 : 0x1C), [&](size_t& bytes) { return table_texture(items, bytes); });
+        const GLuint table = gpu.texture(frame::cache_key({tt.key, d.atoms ? kAtomTableTag : kNucleotideTableTag}), [&](size_t& bytes) { return table_texture(items, bytes); });
         const frame::StrandData& s = *d.strand;
         const auto nn = static_cast<int>(tt.nucleotides.size()), ns = static_cast<int>(s.nucleosomes.size());
         const GLuint bases = gpu.texture(s.key, [&](size_t& bytes) {
