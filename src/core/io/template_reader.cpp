@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 #include <gemmi/mmread.hpp>
 #include <gemmi/pdb.hpp>
+#include <gemmi/resinfo.hpp>
 #include <vector>
 
 #include "core/io/error.hpp"
@@ -90,19 +91,22 @@ NucleosomeTemplate build(const gemmi::Structure& st, const std::string& source) 
     t.source = source;
     if (st.models.empty()) throw InputError(source, 0, "no model in the structure");
     const gemmi::Model& model = st.models[0];
-    // DNA chains: those whose residues are mostly nucleotides.
+    // DNA chains: those whose residues are mostly nucleotides; protein (the
+    // histones): mostly amino acids. Ions and ligands (1AOI's Mn, which
+    // gemmi reads as chains of their own) are neither.
     std::vector<const gemmi::Chain*> dna;
     std::vector<const gemmi::Chain*> protein;
     for (const gemmi::Chain& ch : model.chains) {
-        size_t nuc = 0, res = 0;
+        size_t nuc = 0, amino = 0, res = 0;
         for (const gemmi::Residue& r : ch.residues) {
             if (r.het_flag == 'H' && r.name == "HOH") continue;
             ++res;
             nuc += base_of(r.name) != 'N';
+            amino += gemmi::find_tabulated_residue(r.name).is_amino_acid();
         }
         if (res == 0) continue;
         if (nuc * 2 > res) dna.push_back(&ch);
-        else protein.push_back(&ch);
+        else if (amino * 2 > res) protein.push_back(&ch);
     }
     if (dna.size() < 2)
         throw InputError(source, 0, fmt::format("a nucleosome template needs two DNA chains, found {}", dna.size()));
@@ -138,14 +142,15 @@ NucleosomeTemplate build(const gemmi::Structure& st, const std::string& source) 
             t.nucleotides.push_back(n);
         }
     }
-    for (const gemmi::Chain* ch : protein)
-        for (const gemmi::Residue& r : ch->residues)
+    for (size_t k = 0; k < protein.size(); ++k)
+        for (const gemmi::Residue& r : protein[k]->residues)
             for (const gemmi::Atom& a : r.atoms)
                 if (a.element != gemmi::El::H && r.name != "HOH")
                     t.protein_atoms.push_back({{static_cast<float>(a.pos.x * 0.1), static_cast<float>(a.pos.y * 0.1),
                                                 static_cast<float>(a.pos.z * 0.1)},
                                                vdw_radius_nm(a.element.elem),
-                                               static_cast<uint8_t>(a.element.atomic_number()), kNoParent});
+                                               static_cast<uint8_t>(a.element.atomic_number()), kNoParent,
+                                               static_cast<uint8_t>(std::min<size_t>(k, 255))});
     for (uint8_t strand = 0; strand < 2; ++strand)
         if (std::none_of(t.nucleotides.begin(), t.nucleotides.end(), [&](const TemplateNucleotide& n) { return n.strand == strand; }))
             throw InputError(source, 0, fmt::format("DNA chain {} has no nucleotide with heavy atoms", dna[strand]->name));

@@ -62,39 +62,115 @@ std::vector<Frame> nucleosome_frames(const Genome& g, Range r) {
     return out;
 }
 
-std::vector<LinkerSphere> linker_dna(const Genome& g, Range r, const std::vector<Frame>& frames,
-                                     const NucleosomeTemplate& t) {
+namespace {
+
+// Samples of the path that measure its length and place the base pairs.
+constexpr int kLinkerPathSamples = 64;
+constexpr double kBpPerTurn = 10.5;
+// Base-pair spheres: the helix radius plus the sphere radius is half the diameter.
+constexpr float kLinkerSphereRadiusNm = 0.45f;
+constexpr double kLinkerHelixRadiusNm = 0.5 * kLinkerDiameterNm - kLinkerSphereRadiusNm;
+// Angle between the two strands' backbones around the axis (minor groove).
+constexpr double kStrandOffsetRad = M_PI * 0.8;
+
+struct Hermite {
+    D3 p0, p1, m0, m1;
+    D3 at(double s) const {
+        const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s, h01 = -2 * s * s * s + 3 * s * s,
+                     h11 = s * s * s - s * s;
+        return p0 * h00 + m0 * h10 + p1 * h01 + m1 * h11;
+    }
+    double length() const {
+        double l = 0;
+        D3 prev = p0;
+        for (int k = 1; k <= kLinkerPathSamples; ++k) {
+            const D3 q = at(static_cast<double>(k) / kLinkerPathSamples);
+            l += norm(q - prev);
+            prev = q;
+        }
+        return l;
+    }
+};
+
+D3 d3(Vec3 v) { return {v.x, v.y, v.z}; }
+
+// The exit-to-entry path with tangents scaled so that its length is the
+// contour length (as near as the tangent directions allow).
+Hermite linker_path(D3 p0, D3 t0, D3 p1, D3 t1, double contour) {
+    Hermite h{p0, p1, t0, t1};
+    auto with = [&](double m) {
+        Hermite c = h;
+        c.m0 = t0 * m;
+        c.m1 = t1 * m;
+        return c;
+    };
+    const double gap = norm(p1 - p0);
+    double lo = 0, hi = std::max(gap, contour) * 4;
+    if (with(lo).length() >= contour) return with(gap);  // stretched: no slack to take up
+    if (with(hi).length() < contour) return with(hi);
+    for (int i = 0; i < 40; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (with(mid).length() < contour ? lo : hi) = mid;
+    }
+    return with(0.5 * (lo + hi));
+}
+
+}  // namespace
+
+uint32_t linker_bp(const Genome& g, uint32_t i, const NucleosomeTemplate& t) {
+    if (!next_on_chain(g, LevelId::Nucleosome, i)) return 0;
+    uint32_t core = 0;
+    for (const auto& n : t.nucleotides) core += n.strand == 0;
+    const Range gr = genomic_range(g, LevelId::Nucleosome, i);
+    const uint32_t next_start = genomic_range(g, LevelId::Nucleosome, i + 1).begin;
+    const uint32_t repeat = next_start > gr.begin ? next_start - gr.begin : gr.size();
+    return repeat > core ? repeat - core : 0;
+}
+
+std::vector<LinkerSphere> linker_dna(const Genome& g, Range r, const std::vector<Frame>& frames, const NucleosomeTemplate& t,
+                                     const SequenceSource* seq) {
     std::vector<LinkerSphere> out;
     const auto& pos = g.level(LevelId::Nucleosome).pos;
+    uint32_t core = 0;
+    for (const auto& n : t.nucleotides) core += n.strand == 0;
+    static const uint8_t complement[5] = {3, 2, 1, 0, 4};
     for (uint32_t i = r.begin; i + 1 < r.end; ++i) {
-        if (!next_on_chain(g, LevelId::Nucleosome, i)) continue;
+        const uint32_t bp = linker_bp(g, i, t);
+        if (bp == 0) continue;
         const Frame& fa = frames[i - r.begin];
         const Frame& fb = frames[i + 1 - r.begin];
-        const Vec3 p0 = pos[i] + fa.apply(t.exit), p1 = pos[i + 1] + fb.apply(t.entry);
-        const Vec3 d = p1 - p0;
-        const float len = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-        const Vec3 m0 = fa.apply(t.exit_dir) * len, m1 = fb.apply(t.entry_dir) * len;
-        const int bp = std::max(2, static_cast<int>(len / 0.34f));
-        Vec3 prev_tan = fa.apply(t.exit_dir);
-        for (int k = 1; k < bp; ++k) {
-            const float s = static_cast<float>(k) / static_cast<float>(bp);
-            const float h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s, h01 = -2 * s * s * s + 3 * s * s,
-                        h11 = s * s * s - s * s;
-            const Vec3 c = p0 * h00 + m0 * h10 + p1 * h01 + m1 * h11;
-            // A double helix around the path: 10.5 bp per turn, 1 nm radius.
-            const Vec3 tan = fa.apply(t.exit_dir) * (1 - s) + fb.apply(t.entry_dir) * s;
-            prev_tan = tan;
-            D3 tn = unit(D3{tan.x, tan.y, tan.z});
-            D3 u = unit(cross(tn, std::abs(tn.z) < 0.9 ? D3{0, 0, 1} : D3{1, 0, 0}));
-            D3 v = cross(tn, u);
-            const double th = k * 2 * M_PI / 10.5;
+        const D3 t0 = unit(d3(fa.apply(t.exit_dir))), t1 = unit(d3(fb.apply(t.entry_dir)));
+        const Hermite path = linker_path(d3(pos[i] + fa.apply(t.exit)), t0, d3(pos[i + 1] + fb.apply(t.entry)), t1,
+                                         bp * static_cast<double>(kBasePairRiseNm));
+        // Arc length along the path, to place base pair k at its share of it.
+        std::vector<double> arc(kLinkerPathSamples + 1, 0.0);
+        for (int k = 1; k <= kLinkerPathSamples; ++k)
+            arc[k] = arc[k - 1] + norm(path.at(static_cast<double>(k) / kLinkerPathSamples) -
+                                        path.at(static_cast<double>(k - 1) / kLinkerPathSamples));
+        std::string ref;
+        if (seq) {
+            const uint32_t start = genomic_range(g, LevelId::Nucleosome, i).begin + core;
+            ref = seq->fetch(g.chromosomes[chromosome_of(g, LevelId::Nucleosome, i)].name, start, start + bp);
+        }
+        for (uint32_t k = 0; k < bp; ++k) {
+            const double want = (k + 0.5) / bp * arc.back();
+            const size_t j = static_cast<size_t>(std::lower_bound(arc.begin(), arc.end(), want) - arc.begin());
+            const size_t j1 = std::clamp<size_t>(j, 1, kLinkerPathSamples);
+            const double seg = arc[j1] - arc[j1 - 1];
+            const double s = (static_cast<double>(j1 - 1) + (seg > 0 ? (want - arc[j1 - 1]) / seg : 0)) / kLinkerPathSamples;
+            const D3 c = path.at(s);
+            const D3 tn = unit(path.at(std::min(1.0, s + 1e-3)) - path.at(std::max(0.0, s - 1e-3)));
+            const D3 u = unit(cross(tn, std::abs(tn.z) < 0.9 ? D3{0, 0, 1} : D3{1, 0, 0}));
+            const D3 v = cross(tn, u);
+            const double th = k * 2 * M_PI / kBpPerTurn;
+            const uint8_t b = k < ref.size() ? base_code(ref[k]) : 4;
             for (int strand = 0; strand < 2; ++strand) {
-                const double a = th + strand * M_PI * 0.8;
-                const D3 off = (u * std::cos(a) + v * std::sin(a)) * 0.85;
-                out.push_back({{c.x + static_cast<float>(off.x), c.y + static_cast<float>(off.y), c.z + static_cast<float>(off.z)}, 0.45f, i});
+                const double a = th + strand * kStrandOffsetRad;
+                const D3 q = c + (u * std::cos(a) + v * std::sin(a)) * kLinkerHelixRadiusNm;
+                out.push_back({{static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z)}, kLinkerSphereRadiusNm, i,
+                               strand == 0 ? b : complement[b]});
             }
         }
-        (void)prev_tan;
     }
     return out;
 }

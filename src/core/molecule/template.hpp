@@ -16,6 +16,7 @@ struct TemplateAtom {
     float radius;         // van der Waals radius, nm
     uint8_t element;      // atomic number
     uint32_t nucleotide;  // index into nucleotides; kNoParent for protein atoms
+    uint8_t chain = 0;    // protein atoms: index of the chain among the protein chains (file order)
 };
 
 struct TemplateNucleotide {
@@ -64,9 +65,20 @@ struct LinkerSphere {
     Vec3 pos;
     float radius;
     uint32_t nucleosome;  // the nucleosome it leaves
+    uint8_t base = 4;     // base code (A0 C1 G2 T3, N4 without a reference)
 };
+// The DNA between two nucleosome cores: its base pairs (the nucleosome's
+// genomic length less the template's core), 0.34 nm each along a path of
+// that contour length (kBasePairRiseNm), 2 nm across. A linker whose ends
+// lie further apart than its contour length is drawn straight, its base
+// pairs spread over the gap.
+inline constexpr float kBasePairRiseNm = 0.34f;
+inline constexpr float kLinkerDiameterNm = 2.0f;
+class SequenceSource;
 std::vector<LinkerSphere> linker_dna(const Genome& g, Range nucleosomes, const std::vector<Frame>& frames,
-                                     const NucleosomeTemplate& t);
+                                     const NucleosomeTemplate& t, const SequenceSource* seq = nullptr);
+// Base pairs of linker DNA after nucleosome i (0 when it ends its chain).
+uint32_t linker_bp(const Genome& g, uint32_t nucleosome, const NucleosomeTemplate& t);
 
 }  // namespace st::molecule
 

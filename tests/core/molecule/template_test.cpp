@@ -164,8 +164,68 @@ TEST(Template, NucleotideLettersFromAFasta) {
     EXPECT_EQ(codes[291], 3 - base_code(ref[0]));
     // The second nucleosome starts 200 bp further.
     EXPECT_EQ(codes[292], base_code(fasta.fetch("chr21", 200, 201)[0]));
+    // Linker DNA takes the reference's bases after the core (146 bp in 1AOI),
+    // each base pair as two spheres (the strands), complementary.
+    const auto frames = nucleosome_frames(g, {0, 2});
+    const auto links = linker_dna(g, {0, 2}, frames, t, &source);
+    ASSERT_EQ(links.size(), 2u * linker_bp(g, 0, t));
+    const std::string linker_ref = fasta.fetch("chr21", 146, 146 + linker_bp(g, 0, t));
+    for (size_t k = 0; k < linker_ref.size(); ++k) {
+        EXPECT_EQ(links[2 * k].base, base_code(linker_ref[k]));
+        EXPECT_EQ(links[2 * k + 1].base, 3 - base_code(linker_ref[k]));
+    }
+    for (const auto& l : linker_dna(g, {0, 2}, frames, t)) EXPECT_EQ(l.base, 4);  // no reference: N
     // Without a FASTA: the template's own sequence.
     const auto own = strand_bases(g, {0, 1}, t, nullptr);
     EXPECT_EQ(own[0], base_code(t.sequence[0]));
     std::filesystem::remove_all(dir);
+}
+
+TEST(Template, LinkerDnaIsAsLongAsItsBasePairs) {
+    // 200 bp per nucleosome, 146 on 1AOI's core: 54 bp of linker, 0.34 nm
+    // each along the path (18.4 nm), 2 nm across.
+    synth::GeneratorOptions o;
+    synth::apply_preset("mini", o);
+    o.only = {"chr21"};
+    const Genome g = synth::generate(o);
+    const auto& t = builtin_template();
+    const Range r{0, 300};
+    const auto frames = nucleosome_frames(g, r);
+    const auto links = linker_dna(g, r, frames, t);
+    EXPECT_EQ(linker_bp(g, 0, t), 54u);
+    size_t at = 0, matching = 0, linkers = 0;
+    double widest = 0;
+    for (uint32_t i = r.begin; i + 1 < r.end; ++i) {
+        const uint32_t bp = linker_bp(g, i, t);
+        if (bp == 0) continue;
+        ++linkers;
+        ASSERT_LE(at + 2 * bp, links.size());
+        double contour = 0;
+        Vec3 prev{};
+        for (uint32_t k = 0; k < bp; ++k) {
+            const auto& a = links[at + 2 * k];
+            const auto& b = links[at + 2 * k + 1];
+            EXPECT_EQ(a.nucleosome, i);
+            const Vec3 mid = (a.pos + b.pos) * 0.5f;
+            widest = std::max<double>(widest, distance(a.pos, mid) + a.radius);
+            if (k > 0) contour += distance(prev, mid);
+            prev = mid;
+        }
+        // Centre to centre of the first and last base pair: bp - 1 rises.
+        const double want = (bp - 1) * kBasePairRiseNm;
+        const bool fits = std::abs(contour - want) < 0.1 * want;
+        matching += fits;
+        if (!fits) {
+            EXPECT_GT(contour, want) << "only a gap longer than the linker stretches it";
+        }
+        at += 2 * bp;
+    }
+    EXPECT_EQ(at, links.size());
+    EXPECT_LE(widest, 0.5 * kLinkerDiameterNm + 1e-3);
+    EXPECT_GT(widest, 0.4 * kLinkerDiameterNm);
+    // Linkers whose ends lie further apart than 18 nm are drawn straight and
+    // longer. The built-in generator does not yet bound the spacing of
+    // consecutive nucleosomes by the linker's length: 82% fit on this
+    // fiber (issue 8, item 4, left open).
+    EXPECT_GT(matching, linkers * 4 / 5) << matching << " of " << linkers;
 }
