@@ -9,6 +9,7 @@ uniform usampler2D u_ids;
 uniform usampler2D u_mask_ids;   // ids of the mask layer
 uniform bool u_use_ao;
 uniform bool u_masked;
+uniform float u_mask_strength;   // 1: hidden where the mask fails; less: that transparent
 uniform bool u_outline;
 uniform float u_flatten;
 uniform float u_opacity;
@@ -32,10 +33,14 @@ void main() {
         if (edge) { o_colour = vec4(u_outline_colour, u_opacity); return; }
     }
     if (!covered) discard;
+    float coverage = 1.0;
     if (u_masked) {
         uvec2 ids = texelFetch(u_ids, px, 0).xy;
         uvec2 below = texelFetch(u_mask_ids, px, 0).xy;
-        if (below.x != ids.y) discard;
+        if (below.x != ids.y) {
+            if (u_mask_strength >= 1.0) discard;
+            coverage = 1.0 - u_mask_strength;
+        }
     }
     vec3 n = normalize(texelFetch(u_normal, px, 0).xyz * 2.0 - 1.0);
     float ao = 1.0;
@@ -50,5 +55,5 @@ void main() {
     float diffuse = max(dot(n, light), 0.0);
     vec3 shaded = alb.rgb * (0.35 + 0.75 * diffuse) * ao;
     vec3 flat_colour = alb.rgb;
-    o_colour = vec4(mix(shaded, flat_colour, u_flatten), alb.a * u_opacity);
+    o_colour = vec4(mix(shaded, flat_colour, u_flatten), alb.a * u_opacity * coverage);
 }

@@ -22,6 +22,16 @@ vec3 impostor_corner(vec3 c, float r, vec2 corner, float near_plane) {
     return p * max(1.0, near_plane * 1.001 / max(zmin, 1e-9));
 }
 
+// The near fade (frame::View::near_fade_nm): spheres shrink away as they
+// near the eye, to nothing where their nearest point is nearer than x, full
+// size from y on. Shrinking, not transparency: no screen-door noise over
+// the large areas near spheres cover, and the depth stays exact.
+uniform vec2 u_near_fade;
+float near_fade_scale(vec3 c, float r) {
+    if (u_near_fade.y <= 0.0) return 1.0;
+    return smoothstep(u_near_fade.x, u_near_fade.y, length(c) - r);
+}
+
 // Not drawn: spheres wholly in front of the near plane or behind the far
 // plane (outside the section), and spheres around the camera.
 bool impostor_culled(vec3 c, float r, float near_plane, float far_plane) {

@@ -9,11 +9,22 @@ flat in uvec2 v_ids;
 uniform mat4 u_proj;
 uniform float u_near;
 
-layout(location = 0) out vec4 o_albedo;       // rgb colour, a coverage alpha (end fade)
+layout(location = 0) out vec4 o_albedo;       // rgb colour, a 1 where covered
 layout(location = 1) out vec4 o_normal;       // view-space normal * 0.5 + 0.5 (depth: the depth buffer)
 layout(location = 2) out uvec2 o_ids;         // element id, mask id
 
+// Partial coverage (the strand's faded ends, the near fade) as a screen door:
+// a pixel of the sphere is drawn where its coverage exceeds the pixel's
+// threshold, so what lies behind shows through the rest and the depth stays
+// that of the nearest opaque surface. The threshold is interleaved gradient
+// noise (Jimenez 2014), not an ordered dither: a regular pattern aliases
+// into stripes in the half- and quarter-resolution AO.
+float dither_threshold(vec2 px) {
+    return fract(52.9829189 * fract(dot(px, vec2(0.06711056, 0.00583715))));
+}
+
 void main() {
+    if (v_colour.a < 1.0 && v_colour.a <= dither_threshold(floor(gl_FragCoord.xy))) discard;
     vec3 rd = normalize(v_ray);
     float b = dot(rd, v_centre);
     float h = b * b - dot(v_centre, v_centre) + v_radius * v_radius;
@@ -32,7 +43,7 @@ void main() {
     // Window depth of p: only the projection's z row matters (w = -p.z).
     float ndc = (u_proj[2][2] * p.z + u_proj[3][2]) / -p.z;
     gl_FragDepth = clamp(ndc * 0.5 + 0.5, 0.0, 1.0);
-    o_albedo = v_colour;
+    o_albedo = vec4(v_colour.rgb, 1.0);
     o_normal = vec4(n * 0.5 + 0.5, 1.0);
     o_ids = v_ids;
 }

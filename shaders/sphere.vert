@@ -21,6 +21,9 @@ uniform uvec2 u_highlight;  // [begin, end) of ids drawn lighter
 uniform float u_highlight_amount;
 uniform uvec2 u_scope;      // [begin, end) of block indices of the scope (for the end fade)
 uniform float u_fade;       // elements over which each end fades (0: none)
+uniform float u_draw_alpha; // coverage of the whole draw
+uniform bool u_by_base;     // nucleotide colouring: the base code in bits 16-23 of a_ids.y (linker DNA)
+uniform vec3 u_base_colours[6];  // A, C, G, T, N, histone protein
 
 #include "impostor.glsl"
 
@@ -30,8 +33,10 @@ out float v_radius;
 flat out vec4 v_colour;
 flat out uvec2 v_ids;
 
-vec3 colour_for(int mode, uint chrom) {
-    if (mode == 1) return u_palette[chrom % 128u];
+vec3 colour_for(int mode, uint colour) {
+    if (mode == 1) return u_palette[(colour & 0xFFFFu) % 128u];
+    if (mode == 2 && u_by_base) return u_base_colours[min(colour >> 16, 5u)];
+    if (mode == 2) return u_base_colours[4];
     return u_single;
 }
 
@@ -39,16 +44,16 @@ void main() {
     uint index = u_index + uint(gl_InstanceID);
     uint id = index + u_id_offset;
     vec3 c = (u_view * vec4(a_sphere.xyz - u_origin, 1.0)).xyz;
-    float r = a_sphere.w;
+    float r = a_sphere.w * near_fade_scale(c, a_sphere.w);
     v_centre = c;
     v_radius = r;
     vec3 col = colour_for(u_colouring, a_ids.y);
     if (u_colour_mix > 0.0) col = mix(col, colour_for(u_colouring_to, a_ids.y), u_colour_mix);  // only while colours change
     if (id >= u_highlight.x && id < u_highlight.y) col = mix(col, vec3(1.0), u_highlight_amount);
-    float alpha = 1.0;
+    float alpha = u_draw_alpha;
     if (u_fade > 0.0) {
         float from_start = float(index - u_scope.x), to_end = float(u_scope.y - 1u - index);
-        alpha = smoothstep(0.0, u_fade, from_start) * smoothstep(0.0, u_fade, to_end);
+        alpha *= smoothstep(0.0, u_fade, from_start) * smoothstep(0.0, u_fade, to_end);
     }
     v_colour = vec4(col, alpha);
     v_ids = uvec2(id, u_mask_parent ? a_ids.x : id);
@@ -57,5 +62,5 @@ void main() {
     vec3 p = impostor_corner(c, r, corners[gl_VertexID], u_near);
     v_ray = p;
     gl_Position = u_proj * vec4(p, 1.0);
-    if (impostor_culled(c, r, u_near, u_far) || alpha <= 0.0) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
+    if (impostor_culled(c, r, u_near, u_far) || alpha <= 0.0 || r <= 0.0) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
 }

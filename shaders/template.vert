@@ -16,7 +16,10 @@ uniform vec3 u_origin;
 uniform float u_near, u_far;
 uniform int u_mask_mode;      // 0: the nucleosome, 1: the sphere's nucleotide
 uniform uint u_items;         // spheres per nucleosome in this template
-uniform uint u_parent_items;  // nucleotides per nucleosome (for mask mode 1)
+uniform uint u_parent_items;  // spheres per nucleosome of the nucleotide layer (for mask mode 1)
+uniform uint u_parent_nucleotides;  // nucleotides of the template (its chain cores follow them)
+uniform vec3 u_histone_colours[4];  // protein chains by index mod 4
+uniform float u_histone_alpha;      // coverage of the histone spheres
 uniform int u_colouring;      // 0 single, 1 chromosome, 2 nucleotide, 3 element
 uniform int u_colouring_to;
 uniform float u_colour_mix;
@@ -52,27 +55,35 @@ void main() {
     vec3 world = a_pos + rot * t0.xyz;
     vec3 c = (u_view * vec4(world - u_origin, 1.0)).xyz;
     float r = t0.w * u_radius_scale;
+    r *= near_fade_scale(c, r);
     v_centre = c;
     v_radius = r;
     int element = int(t1.x + 0.5);
-    int base = 5;  // histone protein
-    if (t1.y >= 0.0)
-        base = int(texelFetch(u_bases, ivec2(int(t1.y + 0.5), int(a_ids.x - u_scope.x)), 0).r * 255.0 + 0.5);
-    vec3 col = colour_for(u_colouring, a_ids.y, element, base);
-    if (u_colour_mix > 0.0) col = mix(col, colour_for(u_colouring_to, a_ids.y, element, base), u_colour_mix);  // only while colours change
+    bool protein = t1.y < 0.0;
+    int chain = protein ? int(-t1.y + 0.5) - 1 : 0;  // histone protein: t1.y = -(1 + chain)
+    vec3 col;
     float alpha = 1.0;
+    if (protein) {
+        col = u_histone_colours[chain % 4];  // protein colours at every level
+        alpha = u_histone_alpha;
+    } else {
+        int base = int(texelFetch(u_bases, ivec2(int(t1.y + 0.5), int(a_ids.x - u_scope.x)), 0).r * 255.0 + 0.5);
+        col = colour_for(u_colouring, a_ids.y, element, base);
+        if (u_colour_mix > 0.0) col = mix(col, colour_for(u_colouring_to, a_ids.y, element, base), u_colour_mix);  // only while colours change
+    }
     if (u_fade > 0.0) {
         float from_start = float(a_ids.x - u_scope.x), to_end = float(u_scope.y - 1u - a_ids.x);
-        alpha = smoothstep(0.0, u_fade, from_start) * smoothstep(0.0, u_fade, to_end);
+        alpha *= smoothstep(0.0, u_fade, from_start) * smoothstep(0.0, u_fade, to_end);
     }
     v_colour = vec4(col, alpha);
     uint local_nuc = a_ids.x - u_scope.x;
     uint own = local_nuc * u_items + uint(item);
-    uint nucleotide = t1.y < 0.0 ? 0xFFFFFFFFu : local_nuc * u_parent_items + uint(t1.y + 0.5);
+    // The mask id of an atom: its nucleotide, or its chain's core, in the nucleotide layer.
+    uint nucleotide = local_nuc * u_parent_items + (protein ? u_parent_nucleotides + uint(chain) : uint(t1.y + 0.5));
     v_ids = uvec2(own, u_mask_mode == 1 ? nucleotide : a_ids.x);
     const vec2 corners[6] = vec2[6](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(-1.0, 1.0), vec2(-1.0, 1.0), vec2(1.0, -1.0), vec2(1.0, 1.0));
     vec3 p = impostor_corner(c, r, corners[corner_index], u_near);
     v_ray = p;
     gl_Position = u_proj * vec4(p, 1.0);
-    if (impostor_culled(c, r, u_near, u_far) || alpha <= 0.0) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
+    if (impostor_culled(c, r, u_near, u_far) || alpha <= 0.0 || r <= 0.0) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
 }

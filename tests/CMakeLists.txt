@@ -51,7 +51,7 @@ add_test(NAME layering.browser_core_symbols
 
 # GL tests: headless renders compared with goldens (label "gl").
 if(ST_RENDER)
-  add_executable(st_gl_tests render/golden_test.cpp)
+  add_executable(st_gl_tests render/golden_test.cpp render/sweep_test.cpp)
   target_link_libraries(st_gl_tests PRIVATE st_render st_frame st_molecule st_io_files st_core st_warnings_base GTest::gtest_main PkgConfig::EPOXY)
   target_compile_definitions(st_gl_tests PRIVATE
     ST_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"

@@ -85,10 +85,10 @@ struct Renderer::Impl {
             mark(stats, kPassSsao);
         }
         glBindFramebuffer(GL_FRAMEBUFFER, targets->frame_fbo());
-        // Blending only where the layer is see-through (a fade, an end fade).
-        bool see_through = l.opacity < 1.0f;
-        for (const auto& d : l.spheres) see_through |= d.fade.ends > 0;
-        for (const auto& d : l.templates) see_through |= d.fade.ends > 0;
+        // Blending only where the layer is see-through: a fade, or a mask
+        // that fades with its layer (partial coverage within a layer is a
+        // screen door, written opaque).
+        const bool see_through = l.opacity < 1.0f || (l.masked_by >= 0 && l.mask_strength < 1.0f);
         if (see_through) glEnable(GL_BLEND);
         glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
         const LayerTarget* mask = nullptr;

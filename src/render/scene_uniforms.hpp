@@ -20,7 +20,7 @@ public:
     void set(const frame::View& v, const frame::Layer& l, const frame::Theme& t, const frame::Fade& fade) const;
 
 private:
-    GLint view_, proj_, origin_, near_, far_, colouring_, colouring_to_, colour_mix_, single_, palette_, scope_, fade_;
+    GLint view_, proj_, origin_, near_, far_, colouring_, colouring_to_, colour_mix_, single_, palette_, scope_, fade_, near_fade_;
 };
 
 }  // namespace st::render

@@ -34,7 +34,7 @@ void SsaoPass::draw(const frame::View& v, const frame::Ao& ao, const LayerTarget
 CompositePass::CompositePass(GlApi api)
     : prog_(api, "screen.vert", "composite.frag"), albedo_(prog_.uniform("u_albedo")), normal_(prog_.uniform("u_normal")),
       ao_(prog_.uniform("u_ao")), ids_(prog_.uniform("u_ids")), mask_ids_(prog_.uniform("u_mask_ids")),
-      use_ao_(prog_.uniform("u_use_ao")), masked_(prog_.uniform("u_masked")), flatten_(prog_.uniform("u_flatten")),
+      use_ao_(prog_.uniform("u_use_ao")), masked_(prog_.uniform("u_masked")), mask_strength_(prog_.uniform("u_mask_strength")), flatten_(prog_.uniform("u_flatten")),
       opacity_(prog_.uniform("u_opacity")), ao_strength_(prog_.uniform("u_ao_strength")), outline_(prog_.uniform("u_outline")),
       outline_colour_(prog_.uniform("u_outline_colour")) {}
 
@@ -48,6 +48,7 @@ void CompositePass::draw(const frame::Layer& l, const frame::Theme& t, const Lay
     bind(4, mask ? mask->ids : g.ids, mask_ids_);
     glUniform1i(use_ao_, l.ao.enabled ? 1 : 0);
     glUniform1i(masked_, mask ? 1 : 0);
+    glUniform1f(mask_strength_, l.mask_strength);
     glUniform1f(flatten_, l.flatten);
     glUniform1f(opacity_, l.opacity);
     glUniform1f(ao_strength_, l.ao.strength);

@@ -29,7 +29,7 @@ public:
 
 private:
     Program prog_;
-    GLint albedo_, normal_, ao_, ids_, mask_ids_, use_ao_, masked_, flatten_, opacity_, ao_strength_, outline_, outline_colour_;
+    GLint albedo_, normal_, ao_, ids_, mask_ids_, use_ao_, masked_, mask_strength_, flatten_, opacity_, ao_strength_, outline_, outline_colour_;
 };
 
 // The vertex array bound while the full-screen passes draw (screen.vert

@@ -5,7 +5,9 @@ namespace st::render {
 SpherePass::SpherePass(GlApi api)
     : prog_(api, "sphere.vert", "sphere.frag"), scene_(prog_), index_(prog_.uniform("u_index")),
       id_offset_(prog_.uniform("u_id_offset")), mask_parent_(prog_.uniform("u_mask_parent")),
-      highlight_(prog_.uniform("u_highlight")), highlight_amount_(prog_.uniform("u_highlight_amount")) {
+      highlight_(prog_.uniform("u_highlight")), highlight_amount_(prog_.uniform("u_highlight_amount")),
+      base_colours_(prog_.uniform("u_base_colours")), draw_alpha_(prog_.uniform("u_draw_alpha")),
+      by_base_(prog_.uniform("u_by_base")) {
     glGenVertexArrays(1, &vao_);
 }
 
@@ -16,6 +18,7 @@ uint64_t SpherePass::draw(const frame::View& v, const frame::Layer& l, const fra
     prog_.use();
     glUniform2ui(highlight_, l.highlight.begin, l.highlight.end);
     glUniform1f(highlight_amount_, l.highlight_amount);
+    glUniform3fv(base_colours_, 6, &t.bases[0].r);
     glBindVertexArray(vao_);
     constexpr auto stride = static_cast<GLsizei>(sizeof(frame::SphereInstance));
     for (const frame::SphereDraw& d : l.spheres) {
@@ -23,6 +26,8 @@ uint64_t SpherePass::draw(const frame::View& v, const frame::Layer& l, const fra
         const frame::InstanceBlock& b = *d.block;
         scene_.set(v, l, t, d.fade);
         glUniform1i(mask_parent_, d.mask == frame::MaskId::Parent ? 1 : 0);
+        glUniform1f(draw_alpha_, d.alpha);
+        glUniform1i(by_base_, d.by_base ? 1 : 0);
         glUniform1ui(id_offset_, d.id_base - b.range.begin);
         const GLuint vbo = gpu.buffer(b.key, [&](GLuint) {
             const auto bytes = b.items.size() * sizeof(frame::SphereInstance);

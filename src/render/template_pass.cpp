@@ -39,7 +39,9 @@ TemplatePass::TemplatePass(GlApi api)
     : prog_(api, "template.vert", "sphere.frag"), scene_(prog_), template_(prog_.uniform("u_template")),
       bases_(prog_.uniform("u_bases")), items_(prog_.uniform("u_items")), parent_items_(prog_.uniform("u_parent_items")),
       mask_mode_(prog_.uniform("u_mask_mode")), radius_scale_(prog_.uniform("u_radius_scale")),
-      base_colours_(prog_.uniform("u_base_colours")), element_colours_(prog_.uniform("u_element_colours")) {
+      base_colours_(prog_.uniform("u_base_colours")), element_colours_(prog_.uniform("u_element_colours")),
+      histone_colours_(prog_.uniform("u_histone_colours")), histone_alpha_(prog_.uniform("u_histone_alpha")),
+      parent_nucleotides_(prog_.uniform("u_parent_nucleotides")) {
     glGenVertexArrays(1, &vao_);
     glGenBuffers(1, &instances_);
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture_);
@@ -60,7 +62,7 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
             throw GlError(fmt::format("template of {} spheres exceeds the texture size {}", items.size(), max_texture_));
         const GLuint table = gpu.texture(frame::cache_key({tt.key, d.atoms ? kAtomTableTag : kNucleotideTableTag}), [&](size_t& bytes) { return table_texture(items, bytes); });
         const frame::StrandData& s = *d.strand;
-        const auto nn = static_cast<int>(tt.nucleotides.size()), ns = static_cast<int>(s.nucleosomes.size());
+        const auto nn = static_cast<int>(tt.nucleotide_count), ns = static_cast<int>(s.nucleosomes.size());
         const GLuint bases = gpu.texture(s.key, [&](size_t& bytes) {
             const GLuint tex = make_texture(GL_R8, GL_RED, GL_UNSIGNED_BYTE, nn, ns, GL_NEAREST);
             glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -73,6 +75,9 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
         scene_.set(v, l, t, d.fade);
         glUniform3fv(base_colours_, 6, &t.bases[0].r);
         glUniform3fv(element_colours_, 6, &t.elements[0].r);
+        glUniform3fv(histone_colours_, 4, &t.histones[0].r);
+        glUniform1f(histone_alpha_, d.histone_alpha);
+        glUniform1ui(parent_nucleotides_, tt.nucleotide_count);
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, table);
         glUniform1i(template_, 0);
@@ -80,7 +85,7 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
         glBindTexture(GL_TEXTURE_2D, bases);
         glUniform1i(bases_, 1);
         glUniform1ui(items_, d.items);
-        glUniform1ui(parent_items_, static_cast<GLuint>(nn));
+        glUniform1ui(parent_items_, d.parent_items);
         glUniform1i(mask_mode_, d.mask == frame::MaskId::Nucleotide ? 1 : 0);
         glUniform1f(radius_scale_, 1.0f);
         glBindVertexArray(vao_);

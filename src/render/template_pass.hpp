@@ -20,7 +20,7 @@ public:
 private:
     Program prog_;
     SceneUniforms scene_;
-    GLint template_, bases_, items_, parent_items_, mask_mode_, radius_scale_, base_colours_, element_colours_;
+    GLint template_, bases_, items_, parent_items_, mask_mode_, radius_scale_, base_colours_, element_colours_, histone_colours_, histone_alpha_, parent_nucleotides_;
     GLuint vao_ = 0, instances_ = 0;
     GLint max_texture_ = 0;
 };

@@ -52,8 +52,8 @@ render::FrameStats draw(const plan::RenderPlan& plan, const scale::ScaleParams& 
 }
 frame::PickResult pick(int x, int y) { return frame::resolve_pick(human(), gl().last, renderer().pixel_ids(x, y)); }
 
-render::Image render_at(double s, double offset = 0, const scale::ScaleParams& p = {}) {
-    const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
+render::Image render_at(double s, double offset = 0, const scale::ScaleParams& p = {}, const char* focus_text = "chr7") {
+    const auto focus = plan::resolve_focus(human(), plan::parse_focus(focus_text), p);
     draw(plan::build_plan(human(), s, offset, focus, p), p);
     return renderer().read_image();
 }
@@ -170,7 +170,19 @@ const Feature kFeatures[] = {
      "a one-fiber strand whose ends fade over 45% of it; pixel-wide nucleotides"},
     {"feature_histones_off", 7.0, [](scale::ScaleParams& p) { p.histones = 0; }, 96, 2.0,
      "atoms of the DNA alone; atoms a few pixels wide with SSAO"},
+    {"feature_highlight_mid_transition", 1.5, [](scale::ScaleParams& p) { p.highlight = 0.6; }, 72, 1.2,
+     "halfway through an embedding the next focus (chr7) is still lighter than the other chromosomes, fading as the "
+     "next level appears (a strong highlight, to see it); mask edges are one pixel either way"},
+    {"feature_mask_at_95_percent", 1.95, [](scale::ScaleParams&) {}, 72, 1.2,
+     "at 95% of an embedding the mask has faded with the coarse level: fibers outside their loci show; edge pixels"},
 };
+
+// At the atoms level near the end of the strand: the end fades by a screen
+// door (what lies behind shows through it), focus at chr7's first fiber.
+TEST(GlFeatureFocus, StrandEndAtTheAtomsLevel) {
+    expect_golden(render_at(7.0, 0, {}, "chr7:1"), "feature_strand_end_atoms", 96, 2.0,
+                  "the faded end's screen door over the atoms behind it; atoms a few pixels wide with SSAO");
+}
 
 [[maybe_unused]] void PrintTo(const Feature& f, std::ostream* os) { *os << f.name; }
 
@@ -217,14 +229,15 @@ TEST(GlRender, EmbeddingKeepsDetailInsideItsParents) {
 }
 
 TEST(GlRender, CostFollowsTheScreenNotTheGenome) {
-    // At the fibers level only the focus chromosome's visible nucleosomes are drawn.
+    // At the fibers level only the focus chromosome's nucleosomes in the
+    // view are drawn (seen from outside the territory, most of it is).
     scale::ScaleParams p;
     const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
     const auto stats = draw(plan::build_plan(human(), 3.0, 0, focus, p), p);
     const uint64_t chr7 = descendants(human(), LevelId::Chromosome, focus.chromosome, LevelId::Nucleosome).size();
     EXPECT_GT(stats.spheres, 0u);
-    EXPECT_LT(stats.spheres, chr7 / 4);
-    EXPECT_LT(stats.spheres, human().levels[3].size() / 100);
+    EXPECT_LT(stats.spheres, chr7 * 3 / 4);
+    EXPECT_LT(stats.spheres, human().levels[3].size() / 50);
 }
 
 TEST(GlRender, AtomsLevelDrawsOnlyTheNucleosomesInView) {
@@ -235,8 +248,35 @@ TEST(GlRender, AtomsLevelDrawsOnlyTheNucleosomesInView) {
     const uint64_t per = t.dna_atoms.size() + t.protein_atoms.size();
     EXPECT_GT(stats.spheres, 0u);
     EXPECT_EQ(stats.spheres % per, 0u);
-    EXPECT_LT(stats.spheres / per, 50u);  // of the 500 nucleosomes of the strand
+    // No section: more than the 15 that the old slab left, fewer than the
+    // strand's 500 (those outside the view are culled).
+    EXPECT_GT(stats.spheres / per, 15u);
+    EXPECT_LT(stats.spheres / per, 400u);
     EXPECT_EQ(stats.layers, 1);
+}
+
+TEST(GlRender, TheCentrePixelBelongsToTheFocus) {
+    // Levels 2-3: the focus chromosome; from the nucleosomes level on, the
+    // focus nucleosome (at the atom levels one of its nucleotides' atoms or
+    // its histones).
+    scale::ScaleParams p;
+    const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
+    ASSERT_TRUE(focus.nucleosome.has_value());
+    for (int s = 2; s < 8; ++s) {
+        SCOPED_TRACE(s);
+        render_at(s);
+        const frame::PickResult r = pick(kW / 2, kH / 2);
+        ASSERT_TRUE(r.hit());
+        EXPECT_EQ(r.chromosome, focus.chromosome);
+        if (s >= 4) {
+            EXPECT_EQ(r.level, LevelId::Nucleosome);
+            EXPECT_EQ(r.element, *focus.nucleosome) << "what " << static_cast<int>(r.what);
+        }
+        if (s >= 6) {
+            EXPECT_EQ(r.what, frame::PickResult::What::Atom);
+            EXPECT_FALSE(r.histone) << "the frontmost nucleotide, not the histone core";
+        }
+    }
 }
 
 TEST(GlErrors, AreReportedByThePassThatCausedThem) {
@@ -289,17 +329,23 @@ TEST(GlPick, IdsReadBackResolveToWhatCoversThePixelAtAllEightLevels) {
             radius = lv.radius_of(r.element);
         } else {
             ASSERT_GE(s, 4);
-            EXPECT_EQ(r.what, s < 6 ? frame::PickResult::What::Nucleotide : frame::PickResult::What::Atom);
+            if (s < 6) EXPECT_TRUE(r.what == frame::PickResult::What::Nucleotide || r.what == frame::PickResult::What::HistoneCore);
+            else EXPECT_EQ(r.what, frame::PickResult::What::Atom);
             const frame::TemplateDraw& d = f.layers[static_cast<size_t>(r.layer)].templates.at(0);
             const auto& rot = d.strand->rotations[r.element - d.strand->nucleosomes.begin];
-            const Vec3 local = r.atom != frame::kNoId ? (r.histone ? t.protein_atoms[r.atom - t.dna_atoms.size()].pos : t.dna_atoms[r.atom].pos)
-                                                      : t.nucleotides[r.nucleotide].pos;
+            const frame::TemplateItem* core =
+                r.what == frame::PickResult::What::HistoneCore
+                    ? &d.tables->nucleotides[d.tables->nucleotide_count + static_cast<uint32_t>(r.histone_chain)] : nullptr;
+            const Vec3 local = core ? Vec3{core->x, core->y, core->z}
+                               : r.atom != frame::kNoId ? (r.histone ? t.protein_atoms[r.atom - t.dna_atoms.size()].pos : t.dna_atoms[r.atom].pos)
+                                                        : t.nucleotides[r.nucleotide].pos;
             const Vec3 c = g.level(LevelId::Nucleosome).pos[r.element];
             wx = c.x + rot[0] * local.x + rot[1] * local.y + rot[2] * local.z;
             wy = c.y + rot[3] * local.x + rot[4] * local.y + rot[5] * local.z;
             wz = c.z + rot[6] * local.x + rot[7] * local.y + rot[8] * local.z;
-            radius = r.atom != frame::kNoId ? (r.histone ? t.protein_atoms[r.atom - t.dna_atoms.size()].radius : t.dna_atoms[r.atom].radius)
-                                            : t.nucleotides[r.nucleotide].radius;
+            radius = core ? core->r
+                     : r.atom != frame::kNoId ? (r.histone ? t.protein_atoms[r.atom - t.dna_atoms.size()].radius : t.dna_atoms[r.atom].radius)
+                                              : t.nucleotides[r.nucleotide].radius;
         }
         const Projected p = project(f.view, wx, wy, wz);
         const double d = std::hypot(p.x - (x + 0.5), p.y - (kH / 2 + 0.5));
@@ -360,10 +406,8 @@ TEST(GlEs, Gles30DrawsTheSameFrames) {
         const frame::Frame f = frame::build_frame(human(), plan::build_plan(human(), gd.scale, 0, focus, p), p, assets, {kW, kH}, cache);
         r.draw(f);
         expect_golden(r.read_image(), gd.name, gd.max_diff, gd.mean_diff, gd.reason);
-        if (gd.scale < 7) {  // (the atoms level's centre can be empty: the focus is a fiber's centroid)
-            const frame::PickResult hit = frame::resolve_pick(human(), f, r.pixel_ids(kW / 2, kH / 2));
-            EXPECT_TRUE(hit.hit()) << gd.name;
-        }
+        const frame::PickResult hit = frame::resolve_pick(human(), f, r.pixel_ids(kW / 2, kH / 2));
+        EXPECT_TRUE(hit.hit()) << gd.name;
     }
     }
     gl().context.make_current();  // for the tests after this one in the same process

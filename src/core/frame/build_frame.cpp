@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <fmt/format.h>
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -20,8 +21,6 @@ namespace {
 // Elements of at least this radius on screen (px) take the quarter-resolution
 // AO target: their occlusion is smooth, and it costs a quarter.
 constexpr double kQuarterAoElementPx = 16;
-// The histones join the atoms halfway through the colour change to element colours.
-constexpr float kHistonesFromColourMix = 0.5f;
 
 uint64_t bits(float f) {
     uint32_t u = 0;
@@ -62,6 +61,34 @@ InstanceBlock make_block(const Genome& g, LevelId l, Range r, bool by_loci, uint
     return b;
 }
 
+// One sphere per histone chain: at its atoms' centroid, of the chain's
+// volume (kHeavyAtomVolumeNm3 per heavy atom), so the eight spheres make a
+// core of the octamer's size, not of its tails' reach.
+constexpr double kHeavyAtomVolumeNm3 = 0.018;
+std::vector<TemplateItem> histone_cores(const molecule::NucleosomeTemplate& t) {
+    struct Sum {
+        double x = 0, y = 0, z = 0;
+        size_t n = 0;
+    };
+    std::vector<Sum> sums;
+    for (const auto& a : t.protein_atoms) {
+        if (a.chain >= sums.size()) sums.resize(a.chain + 1u);
+        Sum& s = sums[a.chain];
+        s.x += a.pos.x, s.y += a.pos.y, s.z += a.pos.z;
+        ++s.n;
+    }
+    std::vector<TemplateItem> out;
+    for (size_t k = 0; k < sums.size(); ++k) {
+        const Sum& s = sums[k];
+        if (s.n == 0) continue;
+        const double n = static_cast<double>(s.n);
+        const double r = std::cbrt(3 * n * kHeavyAtomVolumeNm3 / (4 * M_PI));
+        out.push_back({static_cast<float>(s.x / n), static_cast<float>(s.y / n), static_cast<float>(s.z / n), static_cast<float>(r), 0.f,
+                       -1.f - static_cast<float>(k), 5.f, 0.f});
+    }
+    return out;
+}
+
 TemplateTables make_tables(const molecule::NucleosomeTemplate& t, uint64_t key) {
     TemplateTables tt;
     tt.key = key;
@@ -73,13 +100,16 @@ TemplateTables make_tables(const molecule::NucleosomeTemplate& t, uint64_t key) 
         tt.nucleotide_strand.push_back(n.strand);
         if (n.strand == 0) tt.first_strand = static_cast<uint32_t>(i + 1);
     }
+    tt.nucleotide_count = static_cast<uint32_t>(tt.nucleotides.size());
+    for (const TemplateItem& core : histone_cores(t)) tt.nucleotides.push_back(core);
+    tt.cores = static_cast<uint32_t>(tt.nucleotides.size()) - tt.nucleotide_count;
     for (const auto& a : t.dna_atoms)
         tt.atoms.push_back({a.pos.x, a.pos.y, a.pos.z, a.radius, static_cast<float>(element_colour_index(a.element)),
                             static_cast<float>(a.nucleotide), code(t.nucleotides[a.nucleotide].base), static_cast<float>(a.element)});
     tt.dna_atoms = static_cast<uint32_t>(tt.atoms.size());
     for (const auto& a : t.protein_atoms)
-        tt.atoms.push_back({a.pos.x, a.pos.y, a.pos.z, a.radius, static_cast<float>(element_colour_index(a.element)), -1.f, 5.f,
-                            static_cast<float>(a.element)});
+        tt.atoms.push_back({a.pos.x, a.pos.y, a.pos.z, a.radius, static_cast<float>(element_colour_index(a.element)),
+                            -1.f - static_cast<float>(a.chain), 5.f, static_cast<float>(a.element)});
     return tt;
 }
 
@@ -98,8 +128,9 @@ StrandData make_strand(const Genome& g, Range r, const molecule::NucleosomeTempl
     s.bases = molecule::strand_bases(g, r, t, seq);
     s.links.key = cache_key({key, 0x4c494e4bull});  // "LINK"
     s.links.level = LevelId::Nucleosome;
-    for (const auto& l : molecule::linker_dna(g, r, frames, t))
-        s.links.items.push_back({l.pos.x, l.pos.y, l.pos.z, l.radius, l.nucleosome, palette_index(g, LevelId::Nucleosome, l.nucleosome, by_loci)});
+    for (const auto& l : molecule::linker_dna(g, r, frames, t, seq))
+        s.links.items.push_back({l.pos.x, l.pos.y, l.pos.z, l.radius, l.nucleosome,
+                                 palette_index(g, LevelId::Nucleosome, l.nucleosome, by_loci) | (uint32_t{l.base} << kColourBaseShift)});
     s.links.range = {0, static_cast<uint32_t>(s.links.items.size())};
     return s;
 }
@@ -128,6 +159,7 @@ Layer base_layer(const plan::Layer& pl, const scale::ScaleParams& p, const View&
     if (!pl.highlight.empty()) l.highlight = pl.highlight.front();
     l.highlight_amount = pl.highlight_amount;
     l.opacity = pl.opacity;
+    l.mask_strength = pl.mask_strength;
     l.flatten = pl.flatten;
     l.outline = pl.outline;
     l.ao = choose_ao(pl, p, v);
@@ -156,26 +188,80 @@ void add_sphere_layer(const Genome& g, const plan::Layer& pl, bool by_loci, cons
     }
 }
 
+std::shared_ptr<const TemplateTables> tables_for(const Assets& a, FrameCache& cache) {
+    const molecule::NucleosomeTemplate& t = *a.nucleosome_template;
+    const uint64_t tk = template_key(t);
+    return cache.get<TemplateTables>(tk, [&] { return make_tables(t, tk); });
+}
+
+// The molecular data of the strand of nucleosomes r, made once and cached.
+std::shared_ptr<const StrandData> strand_for(const Genome& g, Range r, const scale::ScaleParams& p, const Assets& a, uint64_t gk,
+                                             FrameCache& cache) {
+    const molecule::NucleosomeTemplate& t = *a.nucleosome_template;
+    const uint64_t seq_key = a.sequence ? cache_key({std::hash<std::string>{}(a.sequence->id())}) : 0;
+    const bool by_loci = p.loci_colouring > 0.5;
+    const uint64_t sk = cache_key({gk, template_key(t), seq_key, r.begin, r.end, by_loci ? 1u : 0u});
+    return cache.get<StrandData>(sk, [&] { return make_strand(g, r, t, a.sequence, by_loci, sk); });
+}
+
+// The camera moved sideways onto the focus nucleosome's frontmost nucleotide
+// (seen along the focus's line of sight), by the plan's onto_nucleotide.
+plan::Camera onto_nucleotide(const Genome& g, const plan::RenderPlan& plan, const scale::ScaleParams& p, const Assets& a,
+                             uint64_t gk, FrameCache& cache) {
+    plan::Camera cam = plan.camera;
+    const plan::Focus& f = plan.focus;
+    if (cam.onto_nucleotide <= 0 || !f.nucleosome || !a.nucleosome_template) return cam;
+    const plan::Layer* tl = nullptr;
+    for (const auto& l : plan.layers)
+        if (l.needs_template && !l.ranges.empty() && *f.nucleosome >= l.ranges[0].begin && *f.nucleosome < l.ranges[0].end) tl = &l;
+    if (!tl) return cam;
+    const auto tables = tables_for(a, cache);
+    const auto strand = strand_for(g, tl->ranges[0], p, a, gk, cache);
+    const auto& m = strand->rotations[*f.nucleosome - strand->nucleosomes.begin];
+    // Frontmost as the camera looks (its direction is fixed from the
+    // nucleosomes level on, for a given azimuth and elevation).
+    const plan::Vec3d c = f.nucleosome_point;
+    plan::Vec3d u{cam.eye.x - cam.target.x, cam.eye.y - cam.target.y, cam.eye.z - cam.target.z};
+    const double ul = std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
+    if (ul <= 0) return cam;
+    u = {u.x / ul, u.y / ul, u.z / ul};
+    double best = -std::numeric_limits<double>::infinity();
+    plan::Vec3d at = c;
+    for (const TemplateItem& n : tables->nucleotides) {
+        const plan::Vec3d w{c.x + m[0] * n.x + m[1] * n.y + m[2] * n.z, c.y + m[3] * n.x + m[4] * n.y + m[5] * n.z,
+                            c.z + m[6] * n.x + m[7] * n.y + m[8] * n.z};
+        const double front = (w.x - c.x) * u.x + (w.y - c.y) * u.y + (w.z - c.z) * u.z;
+        if (front > best) best = front, at = w;
+    }
+    // Only the part across the line of sight: the distance stays the scale's.
+    const plan::Vec3d d{at.x - c.x, at.y - c.y, at.z - c.z};
+    const double along = d.x * u.x + d.y * u.y + d.z * u.z;
+    const double w = cam.onto_nucleotide;
+    const plan::Vec3d shift{(d.x - along * u.x) * w, (d.y - along * u.y) * w, (d.z - along * u.z) * w};
+    cam.target = {cam.target.x + shift.x, cam.target.y + shift.y, cam.target.z + shift.z};
+    cam.eye = {cam.eye.x + shift.x, cam.eye.y + shift.y, cam.eye.z + shift.z};
+    return cam;
+}
+
 void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::ScaleParams& p, const Assets& a,
                         const Frustum& fr, uint64_t gk, FrameCache& cache, Layer& l, std::vector<PickEntry>& picks) {
     if (pl.ranges.empty() || pl.ranges[0].size() == 0) return;
     const Range r = pl.ranges[0];
-    const molecule::NucleosomeTemplate& t = *a.nucleosome_template;
-    const uint64_t tk = template_key(t);
-    auto tables = cache.get<TemplateTables>(tk, [&] { return make_tables(t, tk); });
-    const uint64_t seq_key = a.sequence ? cache_key({std::hash<std::string>{}(a.sequence->id())}) : 0;
     const bool by_loci = p.loci_colouring > 0.5;
-    const uint64_t sk = cache_key({gk, tk, seq_key, r.begin, r.end, by_loci ? 1u : 0u});
-    auto strand = cache.get<StrandData>(sk, [&] { return make_strand(g, r, t, a.sequence, by_loci, sk); });
+    auto tables = tables_for(a, cache);
+    auto strand = strand_for(g, r, p, a, gk, cache);
 
     TemplateDraw d;
     d.tables = tables;
     d.strand = strand;
     d.atoms = pl.source == scale::DataSource::Atom;
-    const bool histones = p.histones > 0.5 && (pl.semantic == scale::Semantic::Atoms ||
-                                               (pl.colouring_to == scale::Colouring::Element && pl.colour_mix >= kHistonesFromColourMix));
-    d.items = d.atoms ? (histones ? static_cast<uint32_t>(tables->atoms.size()) : tables->dna_atoms)
-                      : static_cast<uint32_t>(tables->nucleotides.size());
+    // The histones: a fading option at every template level (their chain
+    // cores with the nucleotides, their atoms with the DNA's).
+    const bool histones = p.histones > 0;
+    d.histone_alpha = static_cast<float>(p.histones);
+    const uint32_t nucleotide_items = tables->nucleotide_count + (histones ? tables->cores : 0);
+    d.items = d.atoms ? (histones ? static_cast<uint32_t>(tables->atoms.size()) : tables->dna_atoms) : nucleotide_items;
+    d.parent_items = nucleotide_items;
     d.mask = d.atoms && pl.mask_layer >= 0 ? MaskId::Nucleotide : MaskId::Nucleosome;
     d.fade = {r, static_cast<float>(pl.fade_ends)};
     const auto& pos = g.level(LevelId::Nucleosome).pos;
@@ -208,6 +294,8 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
         s.runs = {strand->links.range};
         s.id_base = links_first;
         s.mask = MaskId::Parent;
+        s.alpha = pl.links_opacity;
+        s.by_base = true;
         PickEntry le;
         le.kind = PickEntry::Kind::Linker;
         le.first_id = links_first;
@@ -254,6 +342,8 @@ View make_view(const plan::Camera& cam, Viewport vp) {
     v.tan_half_y = std::tan(glm::radians(cam.fov_deg) / 2);
     v.tan_half_x = v.tan_half_y * aspect;
     v.focus_distance_nm = cam.distance_nm;
+    v.near_fade_nm[0] = static_cast<float>(cam.near_fade_nm[0]);
+    v.near_fade_nm[1] = static_cast<float>(cam.near_fade_nm[1]);
     v.width = vp.width;
     v.height = vp.height;
     return v;
@@ -262,11 +352,11 @@ View make_view(const plan::Camera& cam, Viewport vp) {
 Frame build_frame(const Genome& g, const plan::RenderPlan& plan, const scale::ScaleParams& params, const Assets& assets,
                   Viewport viewport, FrameCache& cache) {
     Frame f;
-    f.view = make_view(plan.camera, viewport);
+    const uint64_t gk = genome_key(g);
+    f.view = make_view(onto_nucleotide(g, plan, params, assets, gk, cache), viewport);
     f.theme = make_theme(g);
     f.notes = plan.notes;
     const Frustum frustum(f.view);
-    const uint64_t gk = genome_key(g);
     std::vector<int> index_of(plan.layers.size(), -1);  // plan layer -> frame layer
     for (size_t i = 0; i < plan.layers.size(); ++i) {
         const plan::Layer& pl = plan.layers[i];

@@ -75,6 +75,11 @@ Theme make_theme(const Genome& g) {
                    {1.00f, 0.50f, 0.00f},    // P
                    {1.00f, 0.78f, 0.19f},    // S
                    {0.90f, 0.40f, 0.70f}}};  // other
+    // Muted, so that the protein reads apart from the DNA's element colours.
+    t.histones = {{{0.62f, 0.66f, 0.78f},    // H3
+                   {0.64f, 0.74f, 0.64f},    // H4
+                   {0.80f, 0.72f, 0.60f},    // H2A
+                   {0.78f, 0.64f, 0.68f}}};  // H2B
     t.outline = {0.25f, 0.22f, 0.30f};
     return t;
 }

@@ -35,6 +35,7 @@ struct View {
     double fov_y_deg = 40;
     double tan_half_x = 0, tan_half_y = 0;
     double focus_distance_nm = 0;  // eye to the point looked at
+    float near_fade_nm[2] = {0, 0};  // spheres nearer than [0] not drawn; shrunk up to [1]
     int width = 0, height = 0;     // the viewport
 };
 
@@ -43,8 +44,10 @@ struct View {
 struct SphereInstance {
     float x, y, z, r;     // nm
     uint32_t parent;      // the id the next finer layer's mask compares with
-    uint32_t colour;      // palette index: 2 * chromosome (+ 1 on alternate loci when colouring by loci)
+    uint32_t colour;      // bits 0-15: palette index, 2 * chromosome (+ 1 on alternate loci when colouring
+                          // by loci); bits 16-23: base code of linker DNA (nucleotide colouring)
 };
+inline constexpr uint32_t kColourBaseShift = 16;
 static_assert(sizeof(SphereInstance) == 24);
 
 // Instances of one level over one scope, made once and shared by frames
@@ -71,13 +74,18 @@ static_assert(sizeof(NucleosomeInstance) == 56);
 struct TemplateItem {
     float x, y, z, r;    // nm, template frame
     float colour;        // element colour index (atoms; see Theme::elements)
-    float nucleotide;    // its nucleotide (-1: histone protein)
+    float nucleotide;    // its nucleotide; histone protein: -(1 + chain), chain in the template's protein chains
     float base;          // the template's own base code (A0 C1 G2 T3 N4, protein 5)
     float atomic_number; // 0 for nucleotides
 };
 struct TemplateTables {
     uint64_t key = 0;
+    // The template's nucleotides, then one sphere per histone chain (its
+    // core: centroid, radius of the sphere of equal gyration), drawn with
+    // the nucleotides while histones are shown.
     std::vector<TemplateItem> nucleotides;
+    uint32_t nucleotide_count = 0;    // of the template (the cores follow)
+    uint32_t cores = 0;
     std::vector<TemplateItem> atoms;  // the DNA's atoms first, then the histones'
     std::vector<uint8_t> nucleotide_strand;  // 0 or 1 per nucleotide
     uint32_t dna_atoms = 0;
@@ -117,6 +125,8 @@ struct SphereDraw {
     uint32_t id_base = 0;     // id written for block item 0 (block->range.begin for genome levels)
     MaskId mask = MaskId::Parent;
     Fade fade;                // in the block's index space
+    float alpha = 1;          // coverage of the whole draw (linker DNA fades out with its level)
+    bool by_base = false;     // nucleotide colouring reads the base code in SphereInstance::colour
 };
 
 // Every template sphere (nucleotides or atoms) at each visible nucleosome.
@@ -124,7 +134,9 @@ struct TemplateDraw {
     std::shared_ptr<const TemplateTables> tables;
     std::shared_ptr<const StrandData> strand;
     bool atoms = false;
-    uint32_t items = 0;  // spheres per nucleosome (nucleotides, DNA atoms, or all atoms)
+    uint32_t items = 0;  // spheres per nucleosome (nucleotides [and cores], DNA atoms [and histone atoms])
+    uint32_t parent_items = 0;  // atoms: spheres per nucleosome of the nucleotide layer they are masked by
+    float histone_alpha = 0;    // coverage of the histone spheres (--histones; 0: not drawn)
     std::vector<NucleosomeInstance> visible;
     MaskId mask = MaskId::Nucleosome;  // or Nucleotide (atoms over nucleotides)
     Fade fade;                         // in nucleosome indices
@@ -138,6 +150,7 @@ struct Theme {
                                      // alternate-locus shade (colour by loci)
     std::array<Rgb, 6> bases{};      // A, C, G, T, N, histone protein
     std::array<Rgb, 6> elements{};   // C, N, O, P, S, other
+    std::array<Rgb, 4> histones{};   // protein chains by index mod 4 (1AOI: H3, H4, H2A, H2B), muted
     Rgb outline;
     Rgb background{1, 1, 1};
 };
@@ -163,6 +176,7 @@ struct Layer {
     float opacity = 1;
     float flatten = 0;
     int masked_by = -1;         // index of an earlier layer; draw only over its matching ids
+    float mask_strength = 1;    // 1: hidden where the mask fails; less: that much transparent there
     bool outline = false;
     Ao ao;
     uint64_t instances() const;  // spheres submitted

@@ -1,6 +1,7 @@
 #include "core/frame/pick.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace st::frame {
 namespace {
@@ -10,7 +11,7 @@ constexpr float kPickOpacity = 0.5f;
 bool shows(const Frame& f, const PixelIds& ids, size_t li) {
     if (li >= ids.size() || ids[li][0] == kNoId) return false;
     const int m = f.layers[li].masked_by;
-    if (m < 0) return true;
+    if (m < 0 || f.layers[li].mask_strength < kPickOpacity) return true;
     return static_cast<size_t>(m) < ids.size() && ids[static_cast<size_t>(m)][0] == ids[li][1];
 }
 
@@ -42,7 +43,11 @@ PickResult resolve_entry(const Genome& g, const PickEntry& e, uint32_t id, int l
             if (e.atoms) {
                 r.atom = item;
                 r.atomic_number = static_cast<uint8_t>(it.atomic_number);
-                r.histone = it.nucleotide < 0;
+            }
+            if (it.nucleotide < 0) {
+                r.histone = true;
+                r.histone_chain = static_cast<int>(std::lround(-it.nucleotide)) - 1;
+                if (!e.atoms) r.what = PickResult::What::HistoneCore;
             }
             const uint32_t start = genomic_range(g, r.level, r.element).begin;
             r.bp = start;

@@ -16,7 +16,7 @@ namespace st::frame {
 using PixelIds = std::vector<std::array<uint32_t, 2>>;
 
 struct PickResult {
-    enum class What : uint8_t { None, Element, Nucleotide, Atom, Linker };
+    enum class What : uint8_t { None, Element, Nucleotide, Atom, Linker, HistoneCore };
     What what = What::None;
     int layer = -1;
     LevelId level = LevelId::Chromosome;  // level of `element`
@@ -25,7 +25,8 @@ struct PickResult {
     uint32_t nucleotide = kNoId;          // template nucleotide index
     uint32_t atom = kNoId;                // template atom index
     uint8_t atomic_number = 0;
-    bool histone = false;                 // an atom of the histone octamer
+    bool histone = false;                 // an atom or a chain core of the histone octamer
+    int histone_chain = -1;               // its protein chain in the template (1AOI: A-H)
     uint8_t strand = 0;                   // DNA chain of the nucleotide (0 or 1)
     uint32_t bp = 0;                      // genomic position: the base's, or the element's start
     bool hit() const { return what != What::None; }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <limits>
 #include <stdexcept>
 
 #include "core/plan/plan.hpp"
@@ -32,8 +33,198 @@ LevelId instance_level(DataSource d) {
 }
 
 Vec3d to3d(Vec3 v) { return {v.x, v.y, v.z}; }
+Vec3d add(Vec3d a, Vec3d b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+Vec3d sub(Vec3d a, Vec3d b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+Vec3d mul(Vec3d a, double f) { return {a.x * f, a.y * f, a.z * f}; }
+double dot(Vec3d a, Vec3d b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+double length(Vec3d a) { return std::sqrt(dot(a, a)); }
+Vec3d lerp(Vec3d a, Vec3d b, double f) { return add(a, mul(sub(b, a), f)); }
+// Spherical interpolation of unit vectors (the shorter arc; linear when nearly opposite).
+Vec3d slerp(Vec3d a, Vec3d b, double f) {
+    const double c = std::clamp(dot(a, b), -1.0, 1.0);
+    const double th = std::acos(c);
+    if (th < 1e-6) return a;
+    if (std::sin(th) < 1e-6) {
+        const Vec3d m = lerp(a, b, f);
+        const double l = length(m);
+        return l > 1e-9 ? mul(m, 1 / l) : a;
+    }
+    const double wa = std::sin((1 - f) * th) / std::sin(th), wb = std::sin(f * th) / std::sin(th);
+    return add(mul(a, wa), mul(b, wb));
+}
+
+double smoothstep01(double t) {
+    t = std::clamp(t, 0.0, 1.0);
+    return t * t * (3 - 2 * t);
+}
+
+// Line-of-sight search for the view directions (resolve_focus).
+constexpr int kViewDirCandidates = 512;
+// The coarse direction stays on the outer side of the focus (dot with the
+// radial direction at least this), so that the coarse levels look from outside.
+constexpr double kMinRadialDot = 0.2;
+// Cost of one occluder in the line of sight, per kind: another chromosome at
+// chromosome-with-detail, a fiber of the focus chromosome outside the strand
+// at the fibers level (it belongs to the focus chromosome, so it weighs
+// less; the fibers level shows the focus chromosome from outside if it can),
+// another nucleosome of the strand from the nucleosomes level on.
+constexpr double kCostOtherChromosome = 1.0;
+constexpr double kCostOwnFiber = 1.0;
+constexpr double kCostStrandNucleosome = 4.0;
+// Among clear directions, prefer the radial one (coarse) or the coarse one
+// (fine) by this much per unit of (1 - dot).
+constexpr double kCostAway = 0.5;
+// Choosing the focus nucleosome: a clear line of sight outweighs being the
+// fiber's middle nucleosome by this much per nucleosome of distance.
+constexpr double kCostPerNucleosomeFromMiddle = 0.01;
+// A strand nucleosome occludes with its DNA and linkers: its radius times this.
+constexpr double kNucleosomeReach = 1.3;
+// The near plane: at least this fraction of the focus distance from the eye
+// (what is nearer is cut; for depth precision only).
+constexpr double kNearFraction = 0.05;
+constexpr double kFarMargin = 1.05;
+
+// Does the segment from a along unit u, of length len, pass through sphere (c, r)?
+bool segment_hits(Vec3d a, Vec3d u, double len, Vec3d c, double r) {
+    const Vec3d ac = sub(c, a);
+    const double t = std::clamp(dot(ac, u), 0.0, len);
+    const Vec3d d = sub(ac, mul(u, t));
+    return dot(d, d) < r * r;
+}
+
+struct Occluder {
+    Vec3d c;
+    double r;
+    double cost;
+    double reach;  // the segment's length from the focus point
+};
+
+// Unit vectors spread evenly over the sphere (a Fibonacci lattice).
+std::vector<Vec3d> sphere_directions(int n) {
+    std::vector<Vec3d> out;
+    const double golden = M_PI * (3 - std::sqrt(5.0));
+    for (int k = 0; k < n; ++k) {
+        const double z = 1 - 2 * (k + 0.5) / n;
+        const double rr = std::sqrt(1 - z * z);
+        out.push_back({rr * std::cos(golden * k), rr * std::sin(golden * k), z});
+    }
+    return out;
+}
+
+// The direction from `from` with the least occluder cost plus kCostAway per
+// unit of (1 - dot with `prefer`), among those at least `min_dot` from it.
+Vec3d clearest(Vec3d from, const std::vector<Occluder>& occ, Vec3d prefer, double min_dot, int candidates = kViewDirCandidates,
+               double* cost_out = nullptr) {
+    Vec3d best = prefer;
+    double best_cost = std::numeric_limits<double>::infinity();
+    for (const Vec3d& u : sphere_directions(candidates)) {
+        const double pd = dot(u, prefer);
+        if (pd < min_dot) continue;
+        double cost = kCostAway * (1 - pd);
+        for (const Occluder& o : occ) {
+            if (cost >= best_cost) break;
+            if (segment_hits(from, u, o.reach, o.c, o.r)) cost += o.cost;
+        }
+        if (cost < best_cost) best_cost = cost, best = u;
+    }
+    if (cost_out) *cost_out = best_cost;
+    return best;
+}
+
+// Focus::view_dir (the coarse levels: other chromosomes, the focus
+// chromosome's other fibers) and view_dir_fine (from the nucleosomes level
+// on: the strand's other nucleosomes).
+void choose_view_dirs(const Genome& g, Focus& f, const GenomeFrame& gf, const scale::ScaleParams& p, bool choose_nucleosome) {
+    Vec3d radial = sub(f.point, gf.centre);
+    const double rl = length(radial);
+    radial = rl > 1.0 ? mul(radial, 1 / rl) : Vec3d{0, 0, 1};
+    // What lies in the line of sight from the focus up to where the near
+    // fade has removed it.
+    const double seen = std::max(0.1, 1 - p.near_fade);
+    const double d2 = seen * scale::distance_for_scale(2, p.fov_deg, 2 * gf.radius_nm);
+    const double d3 = seen * scale::distance_for_scale(3, p.fov_deg);
+    const double d4 = seen * scale::distance_for_scale(4, p.fov_deg);
+    std::vector<Occluder> coarse;
+    auto near_enough = [](Vec3d from, Vec3d c, double r, double len) { return length(sub(c, from)) < len + r; };
+    // Other chromosomes, as the bounding spheres of the level above the strand.
+    const int above = static_cast<int>(f.strand_level) - 1;
+    if (above >= 1 && !g.bounds[above].centre.empty()) {
+        const Level& lv = g.levels[above];
+        const auto& b = g.bounds[above];
+        for (uint32_t i = 0; i < lv.size(); ++i) {
+            const Vec3d c = to3d(b.centre[i]);
+            if (chromosome_of(g, static_cast<LevelId>(above), i) == f.chromosome || !near_enough(f.point, c, b.radius[i], d2)) continue;
+            coarse.push_back({c, b.radius[i], kCostOtherChromosome, d2});
+        }
+    }
+    // The focus chromosome's fibers outside the strand.
+    const Level& sl = g.level(f.strand_level);
+    const Range own = descendants(g, LevelId::Chromosome, f.chromosome, f.strand_level);
+    for (uint32_t i = own.begin; i < own.end; ++i) {
+        if (i >= f.strand.begin && i < f.strand.end) continue;
+        const Vec3d c = to3d(sl.pos[i]);
+        const double r = sl.radius_of(i);
+        if (near_enough(f.point, c, r, d3)) coarse.push_back({c, r, kCostOwnFiber, d3});
+    }
+    f.view_dir = clearest(f.point, coarse, radial, kMinRadialDot);
+    f.view_dir_fine = f.view_dir;
+    if (!f.nucleosome) return;
+    // The strand's nucleosomes, each of which may hide the focus nucleosome.
+    const Level& nl = g.level(LevelId::Nucleosome);
+    const Range a = descendants(g, f.strand_level, f.strand.begin, LevelId::Nucleosome);
+    const Range b = descendants(g, f.strand_level, f.strand.end - 1, LevelId::Nucleosome);
+    auto occluders_of = [&](uint32_t focus_nuc) {
+        std::vector<Occluder> fine;
+        const Vec3d from = to3d(nl.pos[focus_nuc]);
+        for (uint32_t i = a.begin; i < b.end; ++i) {
+            if (i == focus_nuc) continue;
+            const Vec3d c = to3d(nl.pos[i]);
+            const double r = kNucleosomeReach * nl.radius_of(i);
+            if (near_enough(from, c, r, d4)) fine.push_back({c, r, kCostStrandNucleosome, d4});
+        }
+        return fine;
+    };
+    if (!choose_nucleosome) {
+        f.view_dir_fine = clearest(f.nucleosome_point, occluders_of(*f.nucleosome), f.view_dir, -1.0);
+        return;
+    }
+    // No position asked for: of the focus fiber's nucleosomes, the one with
+    // the clearest line of sight (a strand is a compact globule, and one in
+    // its middle is hidden from every side), nearest the fiber's middle.
+    const Range nucs = descendants(g, f.strand_level, f.element, LevelId::Nucleosome);
+    const uint32_t mid = nucs.begin + nucs.size() / 2;
+    double best = std::numeric_limits<double>::infinity();
+    for (uint32_t n = nucs.begin; n < nucs.end; ++n) {
+        double cost = 0;
+        const Vec3d u = clearest(to3d(nl.pos[n]), occluders_of(n), f.view_dir, -1.0, kViewDirCandidates / 4, &cost);
+        cost += kCostPerNucleosomeFromMiddle * std::abs(static_cast<double>(n) - mid);
+        if (cost < best) best = cost, f.nucleosome = n, f.view_dir_fine = u;
+    }
+    f.nucleosome_point = to3d(nl.pos[*f.nucleosome]);}
 
 }  // namespace
+
+GenomeFrame genome_frame(const Genome& g) {
+    GenomeFrame gf;
+    if (g.chromosomes.empty()) return gf;
+    const Level& lv = g.level(LevelId::Chromosome);
+    const auto& b = g.bounds[0];
+    const bool have_bounds = b.centre.size() == lv.size();
+    auto centre_of = [&](uint32_t i) { return to3d(have_bounds ? b.centre[i] : lv.pos[i]); };
+    auto radius_of = [&](uint32_t i) { return have_bounds ? static_cast<double>(b.radius[i]) : lv.radius_of(i); };
+    Vec3d lo = centre_of(0), hi = lo;
+    for (uint32_t i = 0; i < lv.size(); ++i) {
+        const Vec3d c = centre_of(i);
+        const double r = radius_of(i);
+        lo = {std::min(lo.x, c.x - r), std::min(lo.y, c.y - r), std::min(lo.z, c.z - r)};
+        hi = {std::max(hi.x, c.x + r), std::max(hi.y, c.y + r), std::max(hi.z, c.z + r)};
+    }
+    gf.centre = mul(add(lo, hi), 0.5);
+    double radius = 0;
+    for (uint32_t i = 0; i < lv.size(); ++i) radius = std::max(radius, length(sub(centre_of(i), gf.centre)) + radius_of(i));
+    gf.radius_nm = std::max(radius, 1.0);
+    return gf;
+}
 
 FocusSpec parse_focus(const std::string& text) {
     FocusSpec f;
@@ -89,6 +280,14 @@ Focus resolve_focus(const Genome& g, const FocusSpec& spec, const scale::ScalePa
     b = std::min(b, fibers.end > n ? std::max(fibers.begin, fibers.end - n) : fibers.begin);
     f.strand = {b, std::min(fibers.end, b + n)};
     f.point = to3d(g.level(f.strand_level).pos[f.element]);
+    if (g.has(LevelId::Nucleosome) && f.strand_level == LevelId::Fiber) {
+        const Range nucs = descendants(g, LevelId::Fiber, f.element, LevelId::Nucleosome);
+        std::optional<uint32_t> at;
+        if (spec.bp >= 0) at = element_at(g, f.chromosome, static_cast<uint32_t>(std::min<int64_t>(spec.bp, 0xFFFFFFFF)), LevelId::Nucleosome);
+        if (nucs.size() > 0) f.nucleosome = at && *at >= nucs.begin && *at < nucs.end ? *at : nucs.begin + nucs.size() / 2;
+        if (f.nucleosome) f.nucleosome_point = to3d(g.level(LevelId::Nucleosome).pos[*f.nucleosome]);
+    }
+    choose_view_dirs(g, f, genome_frame(g), p, spec.bp < 0);
     return f;
 }
 
@@ -104,21 +303,23 @@ RenderPlan build_plan(const Genome& g, double s, double offset, const Focus& foc
     plan.transition = plan.t > 0 ? scale::info(plan.level).to_next : Transition::None;
     plan.focus = focus;
 
-    // Camera: looks at the focus (at the nucleus centre when far out) from a
-    // distance that the camera scale gives; near/far and speed follow it.
+    // Camera: looks at the focus element of the active level (the genome's
+    // centre when far out, the focus fiber, from the nucleosomes level on the
+    // focus nucleosome, at the atom levels its frontmost nucleotide) from
+    // the distance the camera scale gives, along the focus's clear line of
+    // sight turned by the user's azimuth and elevation.
+    plan.genome_frame = genome_frame(g);
+    const GenomeFrame& gf = plan.genome_frame;
     Camera& cam = plan.camera;
     cam.fov_deg = p.fov_deg;
-    cam.distance_nm = scale::distance_for_scale(plan.camera_scale, p.fov_deg);
-    const double w = std::clamp(plan.camera_scale / 1.5, 0.0, 1.0);
-    const double sw = w * w * (3 - 2 * w);
-    cam.target = {focus.point.x * sw, focus.point.y * sw, focus.point.z * sw};
-    // The view direction: from the nucleus centre out through the focus (so
-    // that the camera stays outside the nucleus while all chromosomes are
-    // shown), turned by the user's azimuth and elevation.
+    cam.distance_nm = scale::distance_for_scale(plan.camera_scale, p.fov_deg, 2 * gf.radius_nm);
+    const double cs = plan.camera_scale;
+    cam.target = lerp(gf.centre, focus.point, smoothstep01(cs / 1.5));
+    if (focus.nucleosome) cam.target = lerp(cam.target, focus.nucleosome_point, smoothstep01(cs - 3));
+    cam.onto_nucleotide = focus.nucleosome ? static_cast<float>(smoothstep01(cs - 5)) : 0.f;
     const double az = p.azimuth_deg * M_PI / 180, el = p.elevation_deg * M_PI / 180;
-    Vec3d base{0, 0, 1};
-    const double fr = std::sqrt(focus.point.x * focus.point.x + focus.point.y * focus.point.y + focus.point.z * focus.point.z);
-    if (fr > 1.0) base = {focus.point.x / fr, focus.point.y / fr, focus.point.z / fr};
+    // The coarse line of sight turns into the fine one while the nucleosomes appear.
+    const Vec3d base = slerp(focus.view_dir, focus.view_dir_fine, smoothstep01(cs - 3));
     // Rotate base by the azimuth about the vertical axis, then tilt it up by the elevation.
     Vec3d d1{base.x * std::cos(az) + base.z * std::sin(az), base.y, -base.x * std::sin(az) + base.z * std::cos(az)};
     const double hl = std::sqrt(d1.x * d1.x + d1.z * d1.z);
@@ -126,24 +327,23 @@ RenderPlan build_plan(const Genome& g, double s, double offset, const Focus& foc
     const double new_el = std::clamp(cur_el + el, -1.3, 1.3);
     const double hx = hl > 1e-9 ? d1.x / hl : 0, hz = hl > 1e-9 ? d1.z / hl : 1;
     const Vec3d dir{std::cos(new_el) * hx, std::sin(new_el), std::cos(new_el) * hz};
-    cam.eye = {cam.target.x + dir.x * cam.distance_nm, cam.target.y + dir.y * cam.distance_nm,
-               cam.target.z + dir.z * cam.distance_nm};
+    cam.eye = add(cam.target, mul(dir, cam.distance_nm));
     cam.up = {0, 1, 0};
-    // Near and far planes cut a section around the focus: the whole nucleus
-    // while every chromosome is shown, then a slab whose depth follows the
-    // view height (like an optical section), so that the focus is not hidden
-    // behind the chromosomes in front of it and distant detail gives way to
-    // the white background (the paper's second canvas).
-    const double scene = 0.5 * scale::kNucleusDiameterNm * 1.3;
-    const double height = 2 * cam.distance_nm * std::tan(p.fov_deg * M_PI / 360);
-    // The far side goes first (from the nucleus level on, what lies behind the
-    // focus is hidden anyway), the near side from the chromosome level on.
-    const double slab = std::min(scene, 0.2 * height);
-    auto lerp_log = [](double a, double b, double f) { return std::exp(std::log(a) * (1 - f) + std::log(b) * f); };
-    const double behind = lerp_log(scene, slab, std::clamp(plan.camera_scale, 0.0, 1.0));
-    const double in_front = lerp_log(scene, slab, std::clamp(plan.camera_scale - 1.0, 0.0, 1.0));
-    cam.near_nm = std::max(cam.distance_nm * 0.02, cam.distance_nm - in_front);
-    cam.far_nm = cam.distance_nm + behind;
+    // Near and far enclose the whole genome (no section: what keeps the
+    // focus visible is the scope of Table 1 and the line of sight); the near
+    // plane stays a small fraction of the distance away for depth precision.
+    const double to_centre = length(sub(cam.eye, gf.centre));
+    // The near fade sets in over the chromosome level (the nucleus is seen
+    // from outside until then, the focus chromosome in front).
+    const double near_fade = p.near_fade * smoothstep01(cs - 1);
+    cam.near_fade_nm[0] = near_fade * cam.distance_nm;
+    cam.near_fade_nm[1] = 1.5 * near_fade * cam.distance_nm;
+    cam.near_nm = std::max(cam.distance_nm * kNearFraction, to_centre - gf.radius_nm);
+    cam.far_nm = std::max(cam.near_nm * 2, (to_centre + gf.radius_nm) * kFarMargin);
+    if (near_fade > 0 && to_centre - gf.radius_nm < cam.near_fade_nm[1])
+        plan.notes.push_back(fmt::format("near fade: nothing nearer the camera than {:.3g} nm is drawn, and what lies up to {:.3g} nm "
+                                         "grows back (--near-fade {}: depth cue, the focus is {:.3g} nm away)",
+                                         cam.near_fade_nm[0], cam.near_fade_nm[1], p.near_fade, cam.distance_nm));
     cam.move_speed_nm_s = 0.5 * cam.distance_nm;
 
     // One layer for a semantic level, with its scope and colouring.
@@ -213,21 +413,28 @@ RenderPlan build_plan(const Genome& g, double s, double offset, const Focus& foc
         if (cur) {
             cur->colouring_to = scale::info(next_sem).colouring;
             cur->colour_mix = static_cast<float>(ramp(plan.t, p.colour_begin, p.colour_end));
-            // Links belong to the nucleosomes level only: they fade with the colour change.
+            // Links belong to the nucleosomes level only: they take the
+            // nucleotide colours and fade out with the colour change.
+            if (cur->links) cur->links_opacity = 1 - cur->colour_mix;
             plan.layers.push_back(*cur);
         }
         return plan;
     }
     // Visual scale embedding.
     auto next = make_layer(next_sem);
+    const float fade_in = static_cast<float>(ramp(plan.t, p.fade_in_begin, p.fade_in_end));
+    float coarse_opacity = 0;
     if (cur) {
         cur->flatten = static_cast<float>(ramp(plan.t, p.flatten_begin, p.flatten_end));
-        cur->opacity = static_cast<float>(1 - ramp(plan.t, p.fade_out_begin, p.fade_out_end));
-        cur->highlight.clear();  // the next scope is now drawn, not hinted
+        cur->opacity = coarse_opacity = static_cast<float>(1 - ramp(plan.t, p.fade_out_begin, p.fade_out_end));
+        // The hint of the next focus gives way as the next level appears.
+        cur->highlight_amount *= 1 - fade_in;
+        if (cur->highlight_amount <= 0) cur->highlight.clear();
         if (cur->opacity > 0) plan.layers.push_back(*cur);
     }
     if (next) {
-        next->opacity = static_cast<float>(ramp(plan.t, p.fade_in_begin, p.fade_in_end));
+        next->opacity = fade_in;
+        next->mask_strength = coarse_opacity;  // the mask goes with the coarse level
         // Only inside the screen area of its own parents in S(N), while S(N) is there.
         if (!plan.layers.empty() && plan.layers.back().semantic == plan.level) {
             const Layer& prev = plan.layers.back();

@@ -3,6 +3,7 @@
 // --json` prints it. Nothing here knows about GL.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,27 @@ struct Focus {
     LevelId strand_level = LevelId::Fiber;  // level of the strand (fiber, or the finest below it)
     uint32_t element = 0;          // focus fiber (at strand_level)
     Range strand;                  // the focus strand of consecutive fibers
-    Vec3d point;                   // nm: where the camera looks
+    Vec3d point;                   // nm: the focus fiber's position
+    // The focus nucleosome (from the nucleosomes level on the camera looks at
+    // it); absent when the genome has no nucleosome level.
+    std::optional<uint32_t> nucleosome;
+    Vec3d nucleosome_point;        // nm
+    // Unit vector from the focus toward the camera before the user's azimuth
+    // and elevation: a line of sight that the other chromosomes and the
+    // strand's other nucleosomes leave clear at the distances the levels are
+    // seen from, as close to the radial direction as that allows.
+    Vec3d view_dir{0, 0, 1};
+    // The same from the nucleosomes level on, for the focus nucleosome
+    // (clear of the strand's other nucleosomes, as close to view_dir as
+    // that allows); the view turns from one to the other during 3-4.
+    Vec3d view_dir_fine{0, 0, 1};
+};
+
+// The genome's bounding sphere (of its chromosome-level bounds): what the
+// coarse levels frame and the near and far planes enclose.
+struct GenomeFrame {
+    Vec3d centre;
+    double radius_nm = 0.5 * scale::kNucleusDiameterNm;
 };
 
 struct Camera {
@@ -37,6 +58,13 @@ struct Camera {
     double near_nm = 1, far_nm = 10000;
     double distance_nm = 0;
     double move_speed_nm_s = 0;  // for interactive navigation: covers the view in ~2 s
+    // 0..1: how far the frame layer moves the view onto the focus
+    // nucleosome's frontmost nucleotide (the atom levels look at a nucleotide,
+    // which only the molecular data of the strand knows).
+    float onto_nucleotide = 0;
+    // Elements whose nearest point is nearer the eye than the first are not
+    // drawn, and fade in up to the second (nm).
+    double near_fade_nm[2] = {0, 0};
 };
 
 struct Layer {
@@ -50,9 +78,11 @@ struct Layer {
     float opacity = 1;
     float flatten = 0;              // 0: 3D with SSAO, 1: flat canvas
     int mask_layer = -1;            // draw only over pixels where this earlier layer shows
+    float mask_strength = 1;        // the mask fades with the layer it reads (1: hidden outside it)
     bool mask_by_parent = true;     // ... the element's parent (else the element itself)
     bool outline = false;           // one outline around the layer's whole shape
     bool links = false;             // linker DNA between nucleosomes
+    float links_opacity = 1;        // linker DNA fades out with the change to nucleotide colours
     uint32_t fade_ends = 0;         // elements at each end of the scope that fade out
     std::vector<Range> highlight;   // drawn lighter: what will be in focus next
     float highlight_amount = 0;
@@ -61,6 +91,7 @@ struct Layer {
 };
 
 struct RenderPlan {
+    GenomeFrame genome_frame;
     double scale = 0;          // representation scale (camera scale + offset), 0..7
     double camera_scale = 0;   // scale the camera distance stands for
     double offset = 0;
@@ -72,6 +103,8 @@ struct RenderPlan {
     std::vector<Layer> layers;      // drawn in order: coarse canvas first
     std::vector<std::string> notes; // what could not be drawn, and why
 };
+
+GenomeFrame genome_frame(const Genome& g);
 
 // Resolves a focus on a genome; throws std::invalid_argument with a message
 // for an unknown chromosome or a position outside it.

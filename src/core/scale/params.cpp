@@ -23,9 +23,11 @@ const std::vector<ParamSpec>& param_specs() {
         {"histones", "show the histone octamer at the atoms level (1) or not (0)", &ScaleParams::histones, 0, 1},
         {"loci-colouring", "colour by loci: alternate loci in two shades of their chromosome's colour (1) or not (0)",
          &ScaleParams::loci_colouring, 0, 1},
+        {"near-fade", "nothing nearer the camera than this fraction of the focus distance; grows back over half as much again",
+         &ScaleParams::near_fade, 0, 0.6},
         {"fov", "vertical field of view, degrees", &ScaleParams::fov_deg, 5, 120},
-        {"azimuth", "view direction around the vertical axis, degrees", &ScaleParams::azimuth_deg, -360, 360},
-        {"elevation", "view direction above the horizon, degrees", &ScaleParams::elevation_deg, -89, 89},
+        {"azimuth", "orbit around the focus about the vertical, degrees (0: the clear line of sight)", &ScaleParams::azimuth_deg, -360, 360},
+        {"elevation", "orbit around the focus upward, degrees", &ScaleParams::elevation_deg, -89, 89},
     };
     return specs;
 }

@@ -28,8 +28,14 @@ struct ScaleParams {
     // Colour by loci (the paper's expert variant): 1 shades alternate loci
     // within their chromosome's hue, 0 gives one colour per chromosome.
     double loci_colouring = 0;
-    // Camera: vertical field of view, and the view direction (degrees).
-    double fov_deg = 40, azimuth_deg = 25, elevation_deg = 20;
+    // What lies nearer the camera than this fraction of its distance to the
+    // focus is not drawn; it grows back to full size over the next half of
+    // that distance (from the chromosome level on).
+    // Depth cues only, not a section: the focus and what surrounds it stay.
+    double near_fade = 0.4;
+    // Camera: vertical field of view; an orbit around the focus from its
+    // clear line of sight (degrees about the vertical, and up).
+    double fov_deg = 40, azimuth_deg = 0, elevation_deg = 0;
 };
 
 struct ParamSpec {

@@ -47,7 +47,9 @@ std::string_view name(Transition t) {
     return n[static_cast<int>(t)];
 }
 
-static double height_for_scale(double s) {
+namespace {
+
+double table_height(double s) {
     const auto& t = semantic_table();
     s = std::clamp(s, 0.0, static_cast<double>(kSemanticCount - 1));
     const int k = std::min(static_cast<int>(s), kSemanticCount - 2);
@@ -55,19 +57,32 @@ static double height_for_scale(double s) {
     return std::exp(std::log(t[k].view_height_nm) * (1 - f) + std::log(t[k + 1].view_height_nm) * f);
 }
 
-double distance_for_scale(double s, double fov_deg) {
-    return height_for_scale(s) / (2 * std::tan(fov_deg * M_PI / 360));
+// The table's height times the genome's size against the reference nucleus,
+// a factor that goes log-linearly to 1 at kFramedUntilScale.
+double view_height(double s, double diameter_nm) {
+    s = std::clamp(s, 0.0, static_cast<double>(kSemanticCount - 1));
+    const double ratio = diameter_nm > 0 ? diameter_nm / kNucleusDiameterNm : 1.0;
+    const double w = std::max(0.0, 1.0 - s / kFramedUntilScale);
+    return table_height(s) * std::pow(ratio, w);
 }
 
-double scale_for_distance(double d, double fov_deg) {
-    const auto& t = semantic_table();
+}  // namespace
+
+double distance_for_scale(double s, double fov_deg, double genome_diameter_nm) {
+    return view_height(s, genome_diameter_nm) / (2 * std::tan(fov_deg * M_PI / 360));
+}
+
+double scale_for_distance(double d, double fov_deg, double genome_diameter_nm) {
+    // The height falls monotonically with the scale: bisection.
     const double h = d * 2 * std::tan(fov_deg * M_PI / 360);
-    if (h >= t[0].view_height_nm) return 0;
-    for (int k = 0; k + 1 < kSemanticCount; ++k) {
-        const double a = t[k].view_height_nm, b = t[k + 1].view_height_nm;
-        if (h <= a && h >= b) return k + std::log(h / a) / std::log(b / a);
+    double lo = 0, hi = kSemanticCount - 1;
+    if (h >= view_height(lo, genome_diameter_nm)) return lo;
+    if (h <= view_height(hi, genome_diameter_nm)) return hi;
+    for (int i = 0; i < 60; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (view_height(mid, genome_diameter_nm) > h ? lo : hi) = mid;
     }
-    return kSemanticCount - 1;
+    return 0.5 * (lo + hi);
 }
 
 }  // namespace st::scale

@@ -46,9 +46,15 @@ inline constexpr double kNucleusDiameterNm = 6000;
 inline constexpr double kBasePairNm = 2.0;
 inline constexpr double kAtomNm = 0.12;
 
+// Until this scale the view heights of the coarse levels are fitted to the
+// genome's own diameter (the table's are for a nucleus of kNucleusDiameterNm);
+// from here on they are the physical scales of the table.
+inline constexpr double kFramedUntilScale = 2.0;
+
 // Camera distance to the focus at which scale S is shown (log-linear between
-// the levels' view heights), and its inverse, clamped to [0, 7].
-double distance_for_scale(double s, double fov_deg);
-double scale_for_distance(double d, double fov_deg);
+// the levels' view heights), for a genome of the given diameter, and its
+// inverse, clamped to [0, 7].
+double distance_for_scale(double s, double fov_deg, double genome_diameter_nm = kNucleusDiameterNm);
+double scale_for_distance(double d, double fov_deg, double genome_diameter_nm = kNucleusDiameterNm);
 
 }  // namespace st::scale

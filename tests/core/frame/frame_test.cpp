@@ -276,8 +276,9 @@ TEST(Frame, PickTableAtAllEightLevels) {
         ASSERT_FALSE(d.visible.empty());
         const uint32_t nuc = d.visible.back().nucleosome;
         const uint32_t local = nuc - d.strand->nucleosomes.begin;
-        // The last sphere of the template at that nucleosome.
-        const uint32_t item = d.items - 1;
+        // The last nucleotide or DNA atom of the template at that nucleosome
+        // (the histones' spheres follow, tested below).
+        const uint32_t item = (s < 6 ? d.tables->nucleotide_count : d.tables->dna_atoms) - 1;
         const PickResult r = frame::resolve_pick(g, f, ids_for(f, 0, local * d.items + item, nuc));
         EXPECT_EQ(r.level, LevelId::Nucleosome);
         EXPECT_EQ(r.element, nuc);
@@ -289,18 +290,22 @@ TEST(Frame, PickTableAtAllEightLevels) {
             EXPECT_EQ(r.strand, t.nucleotides[item].strand);
             // The last nucleotide of the second chain pairs with the first chain's first base.
             EXPECT_EQ(r.bp, start);
-        } else if (s == 6) {
+        } else {
             EXPECT_EQ(r.what, PickResult::What::Atom);
             EXPECT_FALSE(r.histone);
             EXPECT_EQ(r.atom, item);
             EXPECT_EQ(r.nucleotide, t.dna_atoms[item].nucleotide);
             EXPECT_EQ(r.atomic_number, t.dna_atoms[item].element);
-        } else {
-            EXPECT_EQ(r.what, PickResult::What::Atom);
-            EXPECT_TRUE(r.histone);  // the last atoms are the histones'
-            EXPECT_EQ(r.nucleotide, frame::kNoId);
-            EXPECT_EQ(r.bp, start);
         }
+        // The last sphere: the last histone chain's core at the nucleotide
+        // levels, its last atom at the atom levels (histones are on by default).
+        const PickResult h = frame::resolve_pick(g, f, ids_for(f, 0, local * d.items + d.items - 1, nuc));
+        EXPECT_TRUE(h.histone);
+        EXPECT_EQ(h.what, s < 6 ? PickResult::What::HistoneCore : PickResult::What::Atom);
+        EXPECT_EQ(h.histone_chain, 7);  // 1AOI: eight histone chains, A-H
+        EXPECT_EQ(h.nucleotide, frame::kNoId);
+        EXPECT_EQ(h.bp, start);
+        EXPECT_EQ(d.items, s < 6 ? d.tables->nucleotide_count + d.tables->cores : static_cast<uint32_t>(d.tables->atoms.size()));
         // The first nucleotide of the first chain is at the nucleosome's start.
         if (s == 5) {
             const PickResult first = frame::resolve_pick(g, f, ids_for(f, 0, local * d.items, nuc));

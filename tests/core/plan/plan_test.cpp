@@ -3,6 +3,8 @@
 // colouring, scope, masks, opacity, flattening) and the camera.
 #include "core/plan/plan.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include "core/synth/generator.hpp"
@@ -209,7 +211,7 @@ TEST(Plan, CameraFollowsTheScale) {
         EXPECT_GT(p.camera.near_nm, 0);
         EXPECT_LT(p.camera.near_nm, p.camera.distance_nm);
         EXPECT_GT(p.camera.far_nm, p.camera.distance_nm);
-        EXPECT_NEAR(scale::scale_for_distance(p.camera.distance_nm, f.p.fov_deg), s, 1e-6);
+        EXPECT_NEAR(scale::scale_for_distance(p.camera.distance_nm, f.p.fov_deg, 2 * p.genome_frame.radius_nm), s, 1e-6);
         EXPECT_NEAR(p.camera.move_speed_nm_s / p.camera.distance_nm, 0.5, 1e-9);
     }
     // Physical sizes: the nucleus fills the view at level 0; atoms are a few nm across at level 7.
@@ -238,8 +240,8 @@ TEST(Plan, GenomesWithFewerLevelsSayWhatIsMissing) {
     EXPECT_EQ(focus.strand_level, LevelId::Locus);
     const auto plan = plan::build_plan(g, 2.0, 0, focus, p);
     EXPECT_TRUE(plan.layers.empty());
-    ASSERT_FALSE(plan.notes.empty());
-    EXPECT_NE(plan.notes[0].find("no fiber level"), std::string::npos);
+    EXPECT_TRUE(std::any_of(plan.notes.begin(), plan.notes.end(),
+                            [](const std::string& n) { return n.find("no fiber level") != std::string::npos; }));
     EXPECT_EQ(plan::build_plan(g, 1.0, 0, focus, p).layers.size(), 1u);
 }
 
@@ -252,4 +254,95 @@ TEST(Params, RangesAndOrder) {
     p.fov_deg = 500;
     EXPECT_NE(scale::check(p).find("fov"), std::string::npos);
     EXPECT_GE(scale::param_specs().size(), 10u);
+}
+
+TEST(Plan, FramingFollowsTheGenomesOwnBounds) {
+    // The coarse levels frame the genome's bounding sphere the same way,
+    // whatever its size and wherever it lies: the mini preset, and the same
+    // genome shrunk to a third and moved (an import in other units).
+    Genome moved = genome();
+    for (int l = 0; l < moved.level_count; ++l) {
+        for (auto& p : moved.levels[l].pos) p = {p.x * 0.3f + 5000, p.y * 0.3f, p.z * 0.3f};
+        moved.levels[l].uniform_radius *= 0.3f;
+        for (auto& r : moved.levels[l].radius) r *= 0.3f;
+    }
+    compute_bounds(moved);
+    scale::ScaleParams p;
+    for (const Genome* g : {&genome(), static_cast<const Genome*>(&moved)}) {
+        const auto focus = plan::resolve_focus(*g, plan::parse_focus("chr7"), p);
+        const auto at0 = plan::build_plan(*g, 0, 0, focus, p);
+        const double height = 2 * at0.camera.distance_nm * std::tan(p.fov_deg * M_PI / 360);
+        // The table's nucleus level: a 6 um nucleus in an 8 um view.
+        EXPECT_NEAR(2 * at0.genome_frame.radius_nm / height, scale::kNucleusDiameterNm / scale::info(Semantic::Nucleus).view_height_nm, 1e-6);
+        EXPECT_NEAR(at0.camera.target.x, at0.genome_frame.centre.x, 1e-6);
+        // From chromosome-with-detail on, the physical scales of Table 1.
+        EXPECT_NEAR(plan::build_plan(*g, 2.5, 0, focus, p).camera.distance_nm, scale::distance_for_scale(2.5, p.fov_deg), 1e-6);
+        // Everything lies between the near and far planes at the nucleus level.
+        const double to_centre = std::hypot(at0.camera.eye.x - at0.genome_frame.centre.x, at0.camera.eye.y - at0.genome_frame.centre.y,
+                                            at0.camera.eye.z - at0.genome_frame.centre.z);
+        EXPECT_LE(at0.camera.near_nm, to_centre - at0.genome_frame.radius_nm + 1e-6);
+        EXPECT_GE(at0.camera.far_nm, to_centre + at0.genome_frame.radius_nm);
+    }
+    EXPECT_LT(plan::genome_frame(moved).radius_nm, 0.31 * plan::genome_frame(genome()).radius_nm);
+}
+
+TEST(Plan, TheCameraLooksAtTheFocusElementOfTheActiveLevel) {
+    Fixture f;
+    ASSERT_TRUE(f.focus.nucleosome.has_value());
+    const auto& nuc = genome().level(LevelId::Nucleosome);
+    // The focus nucleosome belongs to the focus fiber.
+    EXPECT_EQ(genome().level(LevelId::Nucleosome).parent[*f.focus.nucleosome], f.focus.element);
+    EXPECT_FLOAT_EQ(static_cast<float>(f.focus.nucleosome_point.x), nuc.pos[*f.focus.nucleosome].x);
+    auto unit = [](plan::Vec3d v) { return std::abs(v.x * v.x + v.y * v.y + v.z * v.z - 1) < 1e-9; };
+    EXPECT_TRUE(unit(f.focus.view_dir));
+    EXPECT_TRUE(unit(f.focus.view_dir_fine));
+    // Chromosome-with-detail and fibers: the focus fiber; from nucleosomes on: the focus nucleosome.
+    for (double s : {2.0, 3.0}) EXPECT_NEAR(f.at(s).camera.target.x, f.focus.point.x, 1e-9);
+    for (double s : {4.0, 5.0, 6.0, 7.0}) EXPECT_NEAR(f.at(s).camera.target.x, f.focus.nucleosome_point.x, 1e-9);
+    // The frame layer moves onto a nucleotide at the atom levels only.
+    EXPECT_EQ(f.at(5.0).camera.onto_nucleotide, 0.f);
+    EXPECT_EQ(f.at(6.0).camera.onto_nucleotide, 1.f);
+    // A position asked for picks its nucleosome.
+    const Range r = genomic_range(genome(), LevelId::Nucleosome, *f.focus.nucleosome + 3);
+    const auto at = plan::resolve_focus(genome(), plan::parse_focus("chr7:" + std::to_string(r.begin + 10)), f.p);
+    EXPECT_EQ(*at.nucleosome, *f.focus.nucleosome + 3);
+}
+
+TEST(Plan, NoSectionOnlyANearFade) {
+    Fixture f;
+    for (double s = 0; s <= 7.0; s += 0.05) {
+        const auto p = f.at(s);
+        // The far plane is behind the whole genome at every scale.
+        EXPECT_GT(p.camera.far_nm, p.camera.distance_nm + p.genome_frame.radius_nm * 0.5) << s;
+        EXPECT_LE(p.camera.near_fade_nm[0], f.p.near_fade * p.camera.distance_nm + 1e-9);
+        // The near plane cuts nothing of the genome but what is within 5% of the focus distance of the eye.
+        const auto& e = p.camera.eye;
+        const auto& c = p.genome_frame.centre;
+        const double to_centre = std::hypot(e.x - c.x, e.y - c.y, e.z - c.z);
+        EXPECT_LE(p.camera.near_nm, std::max(0.05 * p.camera.distance_nm, to_centre - p.genome_frame.radius_nm) + 1e-6) << s;
+    }
+    EXPECT_EQ(f.at(1.0).camera.near_fade_nm[0], 0.0);  // the nucleus seen whole from outside
+    EXPECT_NEAR(f.at(4.0).camera.near_fade_nm[0], f.p.near_fade * f.at(4.0).camera.distance_nm, 1e-9);
+    EXPECT_NEAR(f.at(4.0).camera.near_fade_nm[1], 1.5 * f.p.near_fade * f.at(4.0).camera.distance_nm, 1e-9);
+}
+
+TEST(Plan, TheHighlightAndTheMaskFadeWithTheLevels) {
+    Fixture f;
+    // The next focus stays lighter into the embedding, fading as the next level appears.
+    const auto a = f.at(1.2), b = f.at(1.5), c = f.at(1.75);
+    ASSERT_FALSE(a.layers.empty());
+    EXPECT_NEAR(a.layers[0].highlight_amount, f.p.highlight, 1e-6);
+    EXPECT_GT(b.layers[0].highlight_amount, 0.0f);
+    EXPECT_LT(b.layers[0].highlight_amount, a.layers[0].highlight_amount);
+    EXPECT_EQ(c.layers[0].highlight_amount, 0.0f);
+    // The mask goes with the coarse level's opacity.
+    const auto m = f.at(1.95);
+    ASSERT_EQ(m.layers.size(), 2u);
+    EXPECT_FLOAT_EQ(m.layers[1].mask_strength, m.layers[0].opacity);
+    EXPECT_LT(m.layers[1].mask_strength, 0.2f);
+    // Linker DNA fades out with the change to nucleotide colours.
+    EXPECT_EQ(f.at(4.0).layers[0].links_opacity, 1.0f);
+    EXPECT_GT(f.at(4.5).layers[0].links_opacity, 0.0f);
+    EXPECT_LT(f.at(4.5).layers[0].links_opacity, 1.0f);
+    EXPECT_EQ(f.at(4.9).layers[0].links_opacity, 0.0f);
 }
