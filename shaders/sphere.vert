@@ -22,6 +22,7 @@ uniform float u_highlight_amount;
 uniform uvec2 u_scope;      // [begin, end) of block indices of the scope (for the end fade)
 uniform float u_fade;       // elements over which each end fades (0: none)
 uniform float u_draw_alpha; // coverage of the whole draw
+uniform bool u_fade_by_parent;  // the end fade counts parents (a_ids.x), not instances
 uniform bool u_by_base;     // nucleotide colouring: the base code in bits 16-23 of a_ids.y (linker DNA)
 uniform vec3 u_base_colours[6];  // A, C, G, T, N, histone protein
 
@@ -52,7 +53,8 @@ void main() {
     if (id >= u_highlight.x && id < u_highlight.y) col = mix(col, vec3(1.0), u_highlight_amount);
     float alpha = u_draw_alpha;
     if (u_fade > 0.0) {
-        float from_start = float(index - u_scope.x), to_end = float(u_scope.y - 1u - index);
+        uint at = u_fade_by_parent ? a_ids.x : index;
+        float from_start = float(at - u_scope.x), to_end = float(u_scope.y - 1u - at);
         alpha *= smoothstep(0.0, u_fade, from_start) * smoothstep(0.0, u_fade, to_end);
     }
     v_colour = vec4(col, alpha);

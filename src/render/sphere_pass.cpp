@@ -7,7 +7,7 @@ SpherePass::SpherePass(GlApi api)
       id_offset_(prog_.uniform("u_id_offset")), mask_parent_(prog_.uniform("u_mask_parent")),
       highlight_(prog_.uniform("u_highlight")), highlight_amount_(prog_.uniform("u_highlight_amount")),
       base_colours_(prog_.uniform("u_base_colours")), draw_alpha_(prog_.uniform("u_draw_alpha")),
-      by_base_(prog_.uniform("u_by_base")) {
+      by_base_(prog_.uniform("u_by_base")), fade_by_parent_(prog_.uniform("u_fade_by_parent")) {
     glGenVertexArrays(1, &vao_);
 }
 
@@ -28,6 +28,7 @@ uint64_t SpherePass::draw(const frame::View& v, const frame::Layer& l, const fra
         glUniform1i(mask_parent_, d.mask == frame::MaskId::Parent ? 1 : 0);
         glUniform1f(draw_alpha_, d.alpha);
         glUniform1i(by_base_, d.by_base ? 1 : 0);
+        glUniform1i(fade_by_parent_, d.fade_by_parent ? 1 : 0);
         glUniform1ui(id_offset_, d.id_base - b.range.begin);
         const GLuint vbo = gpu.buffer(b.key, [&](GLuint) {
             const auto bytes = b.items.size() * sizeof(frame::SphereInstance);

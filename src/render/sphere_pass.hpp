@@ -19,7 +19,7 @@ public:
 private:
     Program prog_;
     SceneUniforms scene_;
-    GLint index_, id_offset_, mask_parent_, highlight_, highlight_amount_, base_colours_, draw_alpha_, by_base_;
+    GLint index_, id_offset_, mask_parent_, highlight_, highlight_amount_, base_colours_, draw_alpha_, by_base_, fade_by_parent_;
     GLuint vao_ = 0;
 };
 

@@ -296,6 +296,8 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
         s.mask = MaskId::Parent;
         s.alpha = pl.links_opacity;
         s.by_base = true;
+        s.fade = {r, static_cast<float>(pl.fade_ends)};  // with the strand's ends
+        s.fade_by_parent = true;
         PickEntry le;
         le.kind = PickEntry::Kind::Linker;
         le.first_id = links_first;

@@ -126,6 +126,7 @@ struct SphereDraw {
     MaskId mask = MaskId::Parent;
     Fade fade;                // in the block's index space
     float alpha = 1;          // coverage of the whole draw (linker DNA fades out with its level)
+    bool fade_by_parent = false;  // the end fade counts parents (linker DNA: the strand's nucleosomes)
     bool by_base = false;     // nucleotide colouring reads the base code in SphereInstance::colour
 };
 

@@ -319,6 +319,11 @@ TEST(Frame, PickTableAtAllEightLevels) {
     const frame::Frame f = j.at(4);
     ASSERT_EQ(f.layers[0].spheres.size(), 1u);
     const auto& links = f.layers[0].spheres[0];
+    // Its ends fade with the strand's: counted in nucleosomes, its parents.
+    EXPECT_TRUE(links.fade_by_parent);
+    EXPECT_GT(links.fade.ends, 0.0f);
+    EXPECT_EQ(links.fade.ends, f.layers[0].templates[0].fade.ends);
+    EXPECT_EQ(links.fade.scope.begin, f.layers[0].templates[0].strand->nucleosomes.begin);
     const auto& first_link = links.block->items[0];
     const PickResult r = frame::resolve_pick(g, f, ids_for(f, 0, links.id_base, first_link.parent));
     EXPECT_EQ(r.what, PickResult::What::Linker);
