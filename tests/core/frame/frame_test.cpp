@@ -242,6 +242,27 @@ TEST(Frame, HistonesAndAoFollowTheLevel) {
     j.p.histones = 0;
     EXPECT_EQ(j.at(7).layers[0].templates[0].items, t.dna_atoms.size());
     EXPECT_EQ(j.at(6).layers[0].templates[0].items, t.dna_atoms.size());
+    EXPECT_EQ(j.at(4).layers[0].templates[0].items, t.nucleotides.size());
+    // With the histones on (the default), the nucleotide levels draw one
+    // core per histone chain after the nucleotides, the atom levels every
+    // histone atom from nucleotides-detail on (no pop halfway to the atoms).
+    Journey h;
+    const frame::Frame f4 = h.at(4);
+    const frame::TemplateDraw& n4 = f4.layers[0].templates[0];
+    ASSERT_EQ(n4.tables->cores, 8u);  // 1AOI: chains A-H
+    EXPECT_EQ(n4.items, t.nucleotides.size() + 8u);
+    EXPECT_EQ(n4.histone_alpha, 1.0f);
+    for (uint32_t k = 0; k < 8; ++k) {
+        const frame::TemplateItem& c = n4.tables->nucleotides[n4.tables->nucleotide_count + k];
+        EXPECT_EQ(c.nucleotide, -1.0f - static_cast<float>(k));
+        EXPECT_GT(c.r, 1.0f);  // a chain of 100-135 residues: a sphere of about 1.5 nm
+        EXPECT_LT(c.r, 2.5f);
+        EXPECT_LT(std::sqrt(c.x * c.x + c.y * c.y + c.z * c.z), 4.0f);  // inside the DNA's superhelix
+    }
+    EXPECT_EQ(h.at(6).layers[0].templates[0].items, t.dna_atoms.size() + t.protein_atoms.size());
+    EXPECT_EQ(h.at(6).layers[0].templates[0].parent_items, t.nucleotides.size() + 8u);
+    h.p.histones = 0.5;  // a fading option
+    EXPECT_EQ(h.at(5).layers[0].templates[0].histone_alpha, 0.5f);
     // A flat layer has no AO; the AO radius is in nm.
     Journey k;
     const frame::Frame flat = k.at(0.9);
