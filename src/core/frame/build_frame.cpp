@@ -219,25 +219,22 @@ plan::Camera onto_nucleotide(const Genome& g, const plan::RenderPlan& plan, cons
     const auto strand = strand_for(g, tl->ranges[0], p, a, gk, cache);
     const auto& m = strand->rotations[*f.nucleosome - strand->nucleosomes.begin];
     // Frontmost as the camera looks (its direction is fixed from the
-    // nucleosomes level on, for a given azimuth and elevation).
-    const plan::Vec3d c = f.nucleosome_point;
-    plan::Vec3d u{cam.eye.x - cam.target.x, cam.eye.y - cam.target.y, cam.eye.z - cam.target.z};
-    const double ul = std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
-    if (ul <= 0) return cam;
-    u = {u.x / ul, u.y / ul, u.z / ul};
+    // nucleosomes level on, for a given azimuth and elevation). Only the
+    // template's nucleotides: the histone cores follow them in the table.
+    const glm::dvec3 c(f.nucleosome_point.x, f.nucleosome_point.y, f.nucleosome_point.z);
+    const glm::dvec3 view(cam.eye.x - cam.target.x, cam.eye.y - cam.target.y, cam.eye.z - cam.target.z);
+    if (glm::length(view) <= 0) return cam;
+    const glm::dvec3 u = glm::normalize(view);
+    const glm::dmat3 rot = glm::transpose(glm::dmat3(m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]));  // m is row-major
     double best = -std::numeric_limits<double>::infinity();
-    plan::Vec3d at = c;
-    for (const TemplateItem& n : tables->nucleotides) {
-        const plan::Vec3d w{c.x + m[0] * n.x + m[1] * n.y + m[2] * n.z, c.y + m[3] * n.x + m[4] * n.y + m[5] * n.z,
-                            c.z + m[6] * n.x + m[7] * n.y + m[8] * n.z};
-        const double front = (w.x - c.x) * u.x + (w.y - c.y) * u.y + (w.z - c.z) * u.z;
-        if (front > best) best = front, at = w;
+    glm::dvec3 d(0);
+    for (uint32_t i = 0; i < tables->nucleotide_count; ++i) {
+        const TemplateItem& n = tables->nucleotides[i];
+        const glm::dvec3 off = rot * glm::dvec3(n.x, n.y, n.z);
+        if (glm::dot(off, u) > best) best = glm::dot(off, u), d = off;
     }
     // Only the part across the line of sight: the distance stays the scale's.
-    const plan::Vec3d d{at.x - c.x, at.y - c.y, at.z - c.z};
-    const double along = d.x * u.x + d.y * u.y + d.z * u.z;
-    const double w = cam.onto_nucleotide;
-    const plan::Vec3d shift{(d.x - along * u.x) * w, (d.y - along * u.y) * w, (d.z - along * u.z) * w};
+    const glm::dvec3 shift = (d - glm::dot(d, u) * u) * static_cast<double>(cam.onto_nucleotide);
     cam.target = {cam.target.x + shift.x, cam.target.y + shift.y, cam.target.z + shift.z};
     cam.eye = {cam.eye.x + shift.x, cam.eye.y + shift.y, cam.eye.z + shift.z};
     return cam;
