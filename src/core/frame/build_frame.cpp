@@ -118,7 +118,7 @@ StrandData make_strand(const Genome& g, Range r, const molecule::NucleosomeTempl
     StrandData s;
     s.key = key;
     s.nucleosomes = r;
-    const auto frames = molecule::nucleosome_frames(g, r);
+    const auto frames = molecule::nucleosome_frames(g, r, t);
     s.rotations.reserve(frames.size());
     for (const auto& f : frames) {
         std::array<float, 9> m{};

@@ -34,8 +34,31 @@ const NucleosomeTemplate& builtin_template() {
     return t;
 }
 
-std::vector<Frame> nucleosome_frames(const Genome& g, Range r) {
+namespace {
+
+// Template coordinates to chain coordinates: rows are the template's
+// directions that go to the chain frame's x, y (tangent) and z.
+struct ChordBasis {
+    D3 x, y, z;
+};
+ChordBasis chord_basis(const NucleosomeTemplate& t) {
+    D3 y = D3{t.exit.x - t.entry.x, t.exit.y - t.entry.y, t.exit.z - t.entry.z};
+    if (dot(y, y) < 1e-12) y = {0, 1, 0};
+    y = unit(y);
+    // x stays toward the entry/exit side (the template's x), made orthogonal.
+    D3 x = D3{1, 0, 0} - y * y.x;
+    if (dot(x, x) < 1e-8) x = cross(y, D3{0, 0, 1});
+    x = unit(x);
+    return {x, y, cross(x, y)};
+}
+
+double component(const D3& v, int i) { return i == 0 ? v.x : i == 1 ? v.y : v.z; }
+
+}  // namespace
+
+std::vector<Frame> nucleosome_frames(const Genome& g, Range r, const NucleosomeTemplate& t) {
     std::vector<Frame> out(r.size());
+    const ChordBasis cb = chord_basis(t);
     if (!g.has(LevelId::Nucleosome) || r.size() == 0) return out;
     const auto& pos = g.level(LevelId::Nucleosome).pos;
     auto get = [&](uint32_t i) { return D3{pos[i].x, pos[i].y, pos[i].z}; };
@@ -54,10 +77,15 @@ std::vector<Frame> nucleosome_frames(const Genome& g, Range r) {
         const D3 z = cross(x, tan);
         x_prev = x;
         have = true;
-        // Columns: template x, y (= tangent), z in world coordinates.
-        out[i - r.begin] = {{static_cast<float>(x.x), static_cast<float>(tan.x), static_cast<float>(z.x),
-                             static_cast<float>(x.y), static_cast<float>(tan.y), static_cast<float>(z.y),
-                             static_cast<float>(x.z), static_cast<float>(tan.z), static_cast<float>(z.z)}};
+        // World = chain frame (columns x, tangent, z) times the chord basis (rows).
+        const D3 col[3] = {x, tan, z}, row[3] = {cb.x, cb.y, cb.z};
+        Frame& f = out[i - r.begin];
+        for (int w = 0; w < 3; ++w)
+            for (int c = 0; c < 3; ++c) {
+                double sum = 0;
+                for (int k = 0; k < 3; ++k) sum += component(col[k], w) * component(row[k], c);
+                f.m[3 * w + c] = static_cast<float>(sum);
+            }
     }
     return out;
 }

@@ -48,8 +48,10 @@ const NucleosomeTemplate& builtin_template();
 NucleosomeTemplate template_from_pdb_text(const std::string& text, const std::string& name);
 
 // Orientations of consecutive nucleosomes from their neighbours along the
-// fiber: y along the chain tangent, x carried along without twisting
-// (a rotation-minimising frame), so no sudden flips. Row-major 3x3, local to world.
+// fiber: the template's entry-to-exit chord along the chain tangent, so each
+// core hands its DNA on toward the next one, and the rest carried along
+// without twisting (a rotation-minimising frame), so no sudden flips.
+// Row-major 3x3, template to world.
 struct Frame {
     float m[9];
     Vec3 apply(Vec3 v) const {
@@ -57,7 +59,7 @@ struct Frame {
                 m[6] * v.x + m[7] * v.y + m[8] * v.z};
     }
 };
-std::vector<Frame> nucleosome_frames(const Genome& g, Range nucleosomes);
+std::vector<Frame> nucleosome_frames(const Genome& g, Range nucleosomes, const NucleosomeTemplate& t);
 
 // Linker DNA from each nucleosome's exit to the next one's entry, as two
 // helical strands of nucleotide spheres on a smooth (Hermite) path.

@@ -66,8 +66,9 @@ std::string options_key(const GeneratorOptions& o) {
     for (const auto& s : o.only) only += s + ",";
     // The leading generator version changes whenever the same options make a
     // different genome, so that caches of an older generator are not reused
-    // (g2: domain mixing and flattened gene-poor territories, issue 8).
-    return fmt::format("g2-k{}-o{}-ls{}-f{}-bp{}-npf{}-fpl{}-d{}-fill{}-r{}-s{}", static_cast<int>(o.karyotype),
+    // (g2: domain mixing and flattened gene-poor territories; g3: consecutive
+    // nucleosomes no further apart than their linker DNA reaches, issue 8).
+    return fmt::format("g3-k{}-o{}-ls{}-f{}-bp{}-npf{}-fpl{}-d{}-fill{}-r{}-s{}", static_cast<int>(o.karyotype),
                        only, o.length_scale, static_cast<int>(o.finest), o.bp_per_nucleosome,
                        o.nucleosomes_per_fiber, o.fibers_per_locus, o.nucleus_diameter_nm,
                        o.territory_fill, o.nucleosome_radius_nm, o.seed);
@@ -171,6 +172,40 @@ constexpr double kFlattenFrom = 0.3;   // radial rank (0 densest .. 1 poorest) w
 constexpr double kFlattenMin = 0.7;    // q of the most gene-poor territory
 double flattening(double radial_rank) {
     return 1 - (1 - kFlattenMin) * std::clamp((radial_rank - kFlattenFrom) / (1 - kFlattenFrom), 0.0, 1.0);
+}
+
+// Consecutive nucleosomes are joined by their linker DNA, so their centres
+// are no further apart than its contour length: (repeat - core) base pairs
+// at 0.34 nm each, 18 nm for a 200 bp repeat. The Hilbert curve, the warp and
+// the jitter leave about one step in five longer than that (the steps' median
+// is 13 nm, the density's); a few Gauss-Seidel sweeps of a distance
+// constraint (each too-long step shortened from both ends, as position-based
+// dynamics does) pull those pairs together by a few nm and leave the rest.
+// Every move is toward a neighbour, so the chain stays inside the nucleus.
+constexpr double kCoreBp = 147;           // DNA wrapped on a histone core (Luger 1997)
+constexpr double kBpRiseNm = 0.34;        // B-DNA rise per base pair
+constexpr int kLinkerSweeps = 24;         // forward and backward passes, alternating
+constexpr double kLinkerSlack = 0.98;     // aim a little short of the contour length
+
+void bound_linker_steps(Vec3* p, uint64_t n, double max_step) {
+    const double target = kLinkerSlack * max_step;
+    for (int sweep = 0; sweep < kLinkerSweeps; ++sweep) {
+        bool moved = false;
+        const bool forward = sweep % 2 == 0;
+        for (uint64_t k = 0; k + 1 < n; ++k) {
+            const uint64_t i = forward ? k : n - 2 - k;
+            Vec3& a = p[i];
+            Vec3& b = p[i + 1];
+            const double dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
+            const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+            if (d <= max_step) continue;
+            const double f = 0.5 * (d - target) / d;
+            a = {static_cast<float>(a.x + f * dx), static_cast<float>(a.y + f * dy), static_cast<float>(a.z + f * dz)};
+            b = {static_cast<float>(b.x - f * dx), static_cast<float>(b.y - f * dy), static_cast<float>(b.z - f * dz)};
+            moved = true;
+        }
+        if (!moved) return;
+    }
 }
 
 // Cube [-1,1]^3 to unit ball, with low volume distortion (elliptical grid map).
@@ -361,6 +396,8 @@ Genome generate(const GeneratorOptions& o, const Progress& progress) {
             }
             done += n % chunk;
             if (progress) progress(done.load(), total[finest]);
+            if (finest == static_cast<int>(LevelId::Nucleosome) && bp[3] > kCoreBp)
+                bound_linker_steps(&fl.pos[p.offset[finest]], n, (static_cast<double>(bp[3]) - kCoreBp) * kBpRiseNm);
             // Ranges and parents of every level of this chromosome.
             for (int k = 1; k <= finest; ++k) {
                 Level& lv = g.levels[k];

@@ -116,7 +116,7 @@ TEST(Template, FramesAreContinuousAlongTheFiber) {
     o.only = {"chr21"};
     const Genome g = synth::generate(o);
     const Range r{0, 500};
-    const auto frames = nucleosome_frames(g, r);
+    const auto frames = nucleosome_frames(g, r, builtin_template());
     ASSERT_EQ(frames.size(), 500u);
     double worst = 1;
     for (size_t i = 1; i < frames.size(); ++i) {
@@ -127,6 +127,16 @@ TEST(Template, FramesAreContinuousAlongTheFiber) {
         worst = std::min<double>(worst, x0.x * x1.x + x0.y * x1.y + x0.z * x1.z);
     }
     EXPECT_GT(worst, -0.2);  // no flips
+    // Each core's entry-to-exit chord follows the chain: it points along the
+    // step from the previous nucleosome to the next.
+    const auto& t = builtin_template();
+    const auto& pos = g.level(LevelId::Nucleosome).pos;
+    double along = 0;
+    for (uint32_t i = 1; i + 1 < r.end; ++i) {
+        const Vec3 chord = frames[i].apply(t.exit - t.entry), step = pos[i + 1] - pos[i - 1];
+        along += (chord.x * step.x + chord.y * step.y + chord.z * step.z) / (distance(chord, {}) * distance(step, {}));
+    }
+    EXPECT_GT(along / (r.end - 2), 0.999);
     const auto links = linker_dna(g, r, frames, builtin_template());
     EXPECT_GT(links.size(), 499u * 10);  // tens of base pairs each, two strands
     for (const auto& s : links) EXPECT_LT(s.nucleosome, 500u);
@@ -166,7 +176,7 @@ TEST(Template, NucleotideLettersFromAFasta) {
     EXPECT_EQ(codes[292], base_code(fasta.fetch("chr21", 200, 201)[0]));
     // Linker DNA takes the reference's bases after the core (146 bp in 1AOI),
     // each base pair as two spheres (the strands), complementary.
-    const auto frames = nucleosome_frames(g, {0, 2});
+    const auto frames = nucleosome_frames(g, {0, 2}, t);
     const auto links = linker_dna(g, {0, 2}, frames, t, &source);
     ASSERT_EQ(links.size(), 2u * linker_bp(g, 0, t));
     const std::string linker_ref = fasta.fetch("chr21", 146, 146 + linker_bp(g, 0, t));
@@ -190,7 +200,7 @@ TEST(Template, LinkerDnaIsAsLongAsItsBasePairs) {
     const Genome g = synth::generate(o);
     const auto& t = builtin_template();
     const Range r{0, 300};
-    const auto frames = nucleosome_frames(g, r);
+    const auto frames = nucleosome_frames(g, r, builtin_template());
     const auto links = linker_dna(g, r, frames, t);
     EXPECT_EQ(linker_bp(g, 0, t), 54u);
     size_t at = 0, matching = 0, linkers = 0;
@@ -224,8 +234,8 @@ TEST(Template, LinkerDnaIsAsLongAsItsBasePairs) {
     EXPECT_LE(widest, 0.5 * kLinkerDiameterNm + 1e-3);
     EXPECT_GT(widest, 0.4 * kLinkerDiameterNm);
     // Linkers whose ends lie further apart than 18 nm are drawn straight and
-    // longer. The built-in generator does not yet bound the spacing of
-    // consecutive nucleosomes by the linker's length: 82% fit on this
-    // fiber (issue 8, item 4, left open).
-    EXPECT_GT(matching, linkers * 4 / 5) << matching << " of " << linkers;
+    // longer. With the generator's bound on consecutive centres and the
+    // cores turned so that their entry-to-exit chord follows the chain, all
+    // but a rare corner fit (82% before both; 2 of 2998 on the first 3000).
+    EXPECT_GE(matching, linkers * 99 / 100) << matching << " of " << linkers;
 }

@@ -129,6 +129,25 @@ TEST(Generator, ConsecutiveElementsTouchAndChildrenStayNearParents) {
     }
 }
 
+TEST(Generator, ConsecutiveNucleosomesWithinTheirLinkersReach) {
+    // A 200 bp repeat on a 147 bp core leaves 53 bp of linker, 0.34 nm each:
+    // consecutive centres at most 18.02 nm apart. Before the bound about one
+    // step in five was longer (up to 34 nm); the median step (the density's)
+    // stays where it was, about 13 nm.
+    const Genome& g = mini();
+    const Level& lv = g.level(LevelId::Nucleosome);
+    const double reach = (200 - 147) * 0.34;
+    std::vector<double> steps;
+    for (uint32_t i = 0; i + 1 < lv.size(); ++i)
+        if (next_on_chain(g, LevelId::Nucleosome, i)) steps.push_back(distance(lv.pos[i], lv.pos[i + 1]));
+    ASSERT_GT(steps.size(), 100000u);
+    std::sort(steps.begin(), steps.end());
+    EXPECT_LE(steps.back(), reach * 1.001);
+    const double median = steps[steps.size() / 2];
+    EXPECT_GT(median, 11.0);
+    EXPECT_LT(median, 15.0);
+}
+
 TEST(Generator, InsideTheNucleusWithSeparateTerritories) {
     const Genome& g = coarse();
     const Level& f = g.levels[g.level_count - 1];
