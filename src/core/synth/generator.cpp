@@ -396,7 +396,7 @@ Genome generate(const GeneratorOptions& o, const Progress& progress) {
             }
             done += n % chunk;
             if (progress) progress(done.load(), total[finest]);
-            if (finest == static_cast<int>(LevelId::Nucleosome) && bp[3] > kCoreBp)
+            if (finest == static_cast<int>(LevelId::Nucleosome) && static_cast<double>(bp[3]) > kCoreBp)
                 bound_linker_steps(&fl.pos[p.offset[finest]], n, (static_cast<double>(bp[3]) - kCoreBp) * kBpRiseNm);
             // Ranges and parents of every level of this chromosome.
             for (int k = 1; k <= finest; ++k) {
