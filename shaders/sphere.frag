@@ -8,6 +8,8 @@ flat in uvec2 v_ids;
 
 uniform mat4 u_proj;
 uniform float u_near;
+uniform bool u_points;     // a point sprite: the ray from the pixel, not interpolated
+uniform vec2 u_viewport;   // pixels
 
 layout(location = 0) out vec4 o_albedo;       // rgb colour, a 1 where covered
 layout(location = 1) out vec4 o_normal;       // view-space normal * 0.5 + 0.5 (depth: the depth buffer)
@@ -25,7 +27,13 @@ float dither_threshold(vec2 px) {
 
 void main() {
     if (v_colour.a < 1.0 && v_colour.a <= dither_threshold(floor(gl_FragCoord.xy))) discard;
-    vec3 rd = normalize(v_ray);
+    vec3 rd;
+    if (u_points) {
+        vec2 ndc = gl_FragCoord.xy / u_viewport * 2.0 - 1.0;
+        rd = normalize(vec3((ndc.x + u_proj[2][0]) / u_proj[0][0], (ndc.y + u_proj[2][1]) / u_proj[1][1], -1.0));
+    } else {
+        rd = normalize(v_ray);
+    }
     float b = dot(rd, v_centre);
     float h = b * b - dot(v_centre, v_centre) + v_radius * v_radius;
     if (h < 0.0) discard;

@@ -1,7 +1,8 @@
 // Two-level instancing: one instance per nucleosome (its position and
 // orientation), and per instance every sphere of the nucleosome template
-// (nucleotides or atoms), fetched from a texture by gl_VertexID; six
-// vertices (two triangles) per sphere. The fragment stage is sphere.frag.
+// (nucleotides or atoms), fetched from a texture by gl_VertexID: a point
+// sprite per sphere (u_points), or six vertices (two triangles) for the
+// spheres too large for a sprite. The fragment stage is sphere.frag.
 layout(location = 0) in vec3 a_pos;      // nucleosome centre, nm
 layout(location = 1) in vec3 a_rot0;     // rows of the template-to-world rotation
 layout(location = 2) in vec3 a_rot1;
@@ -30,6 +31,9 @@ uniform vec3 u_element_colours[6];  // C, N, O, P, S, other
 uniform uvec2 u_scope;        // nucleosome range of the layer (end fade, local ids)
 uniform float u_fade;         // nucleosomes over which each end fades
 uniform float u_radius_scale;
+uniform bool u_points;         // this draw: one point per sphere (else six vertices per sphere)
+uniform float u_point_limit;   // largest sprite in pixels; 0: no point draw, every sphere a quad
+uniform vec2 u_viewport;       // pixels
 
 #include "impostor.glsl"
 
@@ -47,8 +51,8 @@ vec3 colour_for(int mode, uint chrom, int element, int base) {
 }
 
 void main() {
-    int item = gl_VertexID / 6;
-    int corner_index = gl_VertexID % 6;
+    int item = u_points ? gl_VertexID : gl_VertexID / 6;
+    int corner_index = u_points ? 0 : gl_VertexID % 6;
     vec4 t0 = texelFetch(u_template, ivec2(item, 0), 0);
     vec4 t1 = texelFetch(u_template, ivec2(item, 1), 0);
     mat3 rot = transpose(mat3(a_rot0, a_rot1, a_rot2));
@@ -81,9 +85,25 @@ void main() {
     // The mask id of an atom: its nucleotide, or its chain's core, in the nucleotide layer.
     uint nucleotide = local_nuc * u_parent_items + (protein ? u_parent_nucleotides + uint(chain) : uint(t1.y + 0.5));
     v_ids = uvec2(own, u_mask_mode == 1 ? nucleotide : a_ids.x);
+    bool culled = impostor_culled(c, r, u_near, u_far) || alpha <= 0.0 || r <= 0.0;
+    vec2 sprite_centre = vec2(0.0);
+    float sprite = 0.0;
+    if (u_points || u_point_limit > 0.0) sprite = point_sprite(c, r, u_proj, u_viewport, sprite_centre);
+    if (u_points) {
+        // A point left out is a one-pixel point off screen: clipping may
+        // keep a wide point whose square reaches into the viewport.
+        bool drawn = !culled && sprite > 0.0 && sprite <= u_point_limit;
+        gl_PointSize = drawn ? sprite : 1.0;
+        gl_Position = drawn ? vec4(sprite_centre, 0.0, 1.0) : vec4(0.0, 0.0, 2.0, 1.0);
+        v_ray = c;  // unused: sphere.frag casts the ray through the pixel
+        return;
+    }
+    // After a point draw: only what it left out (a pixel of overlap, drawn
+    // twice alike, so that rounding can leave no sphere out).
+    if (u_point_limit > 0.0 && sprite <= u_point_limit - 1.0) culled = true;
     const vec2 corners[6] = vec2[6](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(-1.0, 1.0), vec2(-1.0, 1.0), vec2(1.0, -1.0), vec2(1.0, 1.0));
     vec3 p = impostor_corner(c, r, corners[corner_index], u_near);
     v_ray = p;
     gl_Position = u_proj * vec4(p, 1.0);
-    if (impostor_culled(c, r, u_near, u_far) || alpha <= 0.0 || r <= 0.0) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
+    if (culled) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
 }

@@ -1,6 +1,8 @@
 #include "render/template_pass.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
+#include <functional>
 #include <vector>
 
 #include "core/frame/cache.hpp"
@@ -8,6 +10,17 @@
 
 namespace st::render {
 namespace {
+
+// Point sprites up to this side (pixels; llvmpipe allows 255), quads above:
+// a larger sprite is no cheaper than a quad and wastes more of its corners.
+constexpr float kMaxSpritePx = 128;
+constexpr float kMinSpritePx = 8;  // a smaller GL limit: quads only
+// Below this typical (median) sphere size a sprite costs llvmpipe more than
+// the quad it saves: small quads take its fast small-triangle path. Atoms
+// gain at every size: their vertex stage fetches from a 12,000-sphere
+// table, six times per sphere with quads (measured, docs/BENCHMARKS.md).
+constexpr float kNucleotideSpriteMinPx = 6;
+constexpr float kAtomSpriteMinPx = 0;
 
 // Tags that make the two tables' GPU cache keys from the template's key.
 constexpr uint64_t kNucleotideTableTag = 0x4e55434cull;  // "NUCL"
@@ -41,10 +54,15 @@ TemplatePass::TemplatePass(GlApi api)
       mask_mode_(prog_.uniform("u_mask_mode")), radius_scale_(prog_.uniform("u_radius_scale")),
       base_colours_(prog_.uniform("u_base_colours")), element_colours_(prog_.uniform("u_element_colours")),
       histone_colours_(prog_.uniform("u_histone_colours")), histone_alpha_(prog_.uniform("u_histone_alpha")),
-      parent_nucleotides_(prog_.uniform("u_parent_nucleotides")) {
+      parent_nucleotides_(prog_.uniform("u_parent_nucleotides")), points_(prog_.uniform("u_points")),
+      point_limit_(prog_.uniform("u_point_limit")), viewport_(prog_.uniform("u_viewport")), api_(api) {
     glGenVertexArrays(1, &vao_);
     glGenBuffers(1, &instances_);
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture_);
+    GLfloat range[2] = {1, 1};
+    glGetFloatv(GL_ALIASED_POINT_SIZE_RANGE, range);
+    point_limit_px_ = std::min(kMaxSpritePx, range[1] - 1);
+    if (point_limit_px_ < kMinSpritePx) point_limit_px_ = 0;  // sprites too small to be worth it: quads only
 }
 
 TemplatePass::~TemplatePass() {
@@ -92,17 +110,51 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
         glBindBuffer(GL_ARRAY_BUFFER, instances_);
         glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(d.visible.size() * sizeof(frame::NucleosomeInstance)),
                      d.visible.data(), GL_STREAM_DRAW);
-        constexpr auto stride = static_cast<GLsizei>(sizeof(frame::NucleosomeInstance));
-        for (GLuint a = 0; a < 5; ++a) {
-            glEnableVertexAttribArray(a);
-            glVertexAttribDivisor(a, 1);
+        auto set_instance_attributes = [](size_t first) {
+            constexpr auto stride = static_cast<GLsizei>(sizeof(frame::NucleosomeInstance));
+            const uintptr_t at = first * sizeof(frame::NucleosomeInstance);
+            for (GLuint a = 0; a < 5; ++a) {
+                glEnableVertexAttribArray(a);
+                glVertexAttribDivisor(a, 1);
+            }
+            for (GLuint a = 0; a < 4; ++a)
+                glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(at + uintptr_t{a} * 12));
+            glVertexAttribIPointer(4, 2, GL_UNSIGNED_INT, stride, reinterpret_cast<const void*>(at + 48));
+        };
+        set_instance_attributes(0);
+        // Three spans of the instances (the frame lists the largest on screen
+        // first): [0, sprites_end) as point sprites, each sphere too large
+        // for one left out; [0, big) as quads for those spheres; and
+        // [sprites_end, count), whose spheres are too small for sprites to
+        // pay, as quads.
+        const auto count = static_cast<GLsizei>(d.visible.size());
+        auto first_below = [](const std::vector<float>& px, float limit) {
+            return static_cast<GLsizei>(std::upper_bound(px.begin(), px.end(), limit, std::greater<>()) - px.begin());
+        };
+        const GLsizei big = point_limit_px_ > 0 ? first_below(d.largest_px, point_limit_px_ - 1) : 0;
+        const float sprite_min = d.atoms ? kAtomSpriteMinPx : kNucleotideSpriteMinPx;
+        const GLsizei sprites_end = point_limit_px_ > 0 ? first_below(d.typical_px, sprite_min) : 0;
+        glUniform2f(viewport_, static_cast<float>(v.width), static_cast<float>(v.height));
+        if (sprites_end > 0) {
+            if (api_ == GlApi::Desktop33) glEnable(GL_PROGRAM_POINT_SIZE);  // always on in ES
+            glUniform1f(point_limit_, point_limit_px_);
+            glUniform1i(points_, 1);
+            glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(d.items), sprites_end);
+            ++draws;
+            if (big > 0) {
+                glUniform1i(points_, 0);
+                glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), big);
+                ++draws;
+            }
         }
-        for (GLuint a = 0; a < 4; ++a)
-            glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(uintptr_t{a} * 12));
-        glVertexAttribIPointer(4, 2, GL_UNSIGNED_INT, stride, reinterpret_cast<const void*>(uintptr_t{48}));
-        glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), static_cast<GLsizei>(d.visible.size()));
+        if (sprites_end < count) {
+            set_instance_attributes(static_cast<size_t>(sprites_end));
+            glUniform1f(point_limit_, 0.0f);
+            glUniform1i(points_, 0);
+            glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), count - sprites_end);
+            ++draws;
+        }
         n += uint64_t{d.items} * d.visible.size();
-        ++draws;
         check_gl("template pass");
     }
     return n;

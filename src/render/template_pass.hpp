@@ -20,9 +20,12 @@ public:
 private:
     Program prog_;
     SceneUniforms scene_;
-    GLint template_, bases_, items_, parent_items_, mask_mode_, radius_scale_, base_colours_, element_colours_, histone_colours_, histone_alpha_, parent_nucleotides_;
+    GLint template_, bases_, items_, parent_items_, mask_mode_, radius_scale_, base_colours_, element_colours_, histone_colours_, histone_alpha_, parent_nucleotides_, points_,
+        point_limit_, viewport_;
     GLuint vao_ = 0, instances_ = 0;
     GLint max_texture_ = 0;
+    float point_limit_px_ = 0;  // largest point sprite drawn (0: quads only)
+    GlApi api_;
 };
 
 }  // namespace st::render

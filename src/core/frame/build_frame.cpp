@@ -107,9 +107,20 @@ TemplateTables make_tables(const molecule::NucleosomeTemplate& t, uint64_t key) 
         tt.atoms.push_back({a.pos.x, a.pos.y, a.pos.z, a.radius, static_cast<float>(element_colour_index(a.element)),
                             static_cast<float>(a.nucleotide), code(t.nucleotides[a.nucleotide].base), static_cast<float>(a.element)});
     tt.dna_atoms = static_cast<uint32_t>(tt.atoms.size());
+    for (const auto& n : tt.nucleotides) tt.largest_nucleotide = std::max(tt.largest_nucleotide, n.r);
     for (const auto& a : t.protein_atoms)
         tt.atoms.push_back({a.pos.x, a.pos.y, a.pos.z, a.radius, static_cast<float>(element_colour_index(a.element)),
                             -1.f - static_cast<float>(a.chain), 5.f, static_cast<float>(a.element)});
+    for (const auto& a : tt.atoms) tt.largest_atom = std::max(tt.largest_atom, a.r);
+    auto median_radius = [](const std::vector<TemplateItem>& items) {
+        std::vector<float> r;
+        for (const auto& it : items) r.push_back(it.r);
+        if (r.empty()) return 0.f;
+        std::nth_element(r.begin(), r.begin() + static_cast<long>(r.size() / 2), r.end());
+        return r[r.size() / 2];
+    };
+    tt.median_nucleotide = median_radius(tt.nucleotides);
+    tt.median_atom = median_radius(tt.atoms);
     return tt;
 }
 
@@ -262,15 +273,36 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
     d.mask = d.atoms && pl.mask_layer >= 0 ? MaskId::Nucleotide : MaskId::Nucleosome;
     d.fade = {r, static_cast<float>(pl.fade_ends)};
     const auto& pos = g.level(LevelId::Nucleosome).pos;
-    for (uint32_t i = r.begin; i < r.end; ++i) {
-        if (!fr.intersects(pos[i], tables->radius)) continue;
+    // Nearest first (largest on screen), so that the renderer's quads for
+    // spheres too large for a point sprite take a prefix of the instances,
+    // and its quads for spheres too small for sprites to pay a suffix.
+    const double largest = d.atoms ? tables->largest_atom : tables->largest_nucleotide;
+    const double median = d.atoms ? tables->median_atom : tables->median_nucleotide;
+    struct Seen {
+        float largest, typical;
+        uint32_t i;
+    };
+    std::vector<Seen> seen;
+    for (uint32_t i = r.begin; i < r.end; ++i)
+        if (fr.intersects(pos[i], tables->radius))
+            seen.push_back({static_cast<float>(std::min(1e30, fr.largest_px(pos[i], tables->radius, largest))),
+                            static_cast<float>(std::min(1e30, fr.axis_px(pos[i], median))), i});
+    // Both sizes fall with the distance: sorting by one sorts the other.
+    std::stable_sort(seen.begin(), seen.end(), [](const Seen& x, const Seen& y) { return x.typical > y.typical; });
+    for (const Seen& v : seen) {
+        const uint32_t i = v.i;
         NucleosomeInstance n{};
         n.pos[0] = pos[i].x, n.pos[1] = pos[i].y, n.pos[2] = pos[i].z;
         std::copy(strand->rotations[i - r.begin].begin(), strand->rotations[i - r.begin].end(), n.rot);
         n.nucleosome = i;
         n.colour = palette_index(g, LevelId::Nucleosome, i, by_loci);
         d.visible.push_back(n);
+        d.largest_px.push_back(v.largest);
+        d.typical_px.push_back(v.typical);
     }
+    // Rounding must not undo the order the renderer's spans rely on: raise
+    // a bound to the one after it where needed (still a bound).
+    for (size_t k = d.largest_px.size(); k-- > 1;) d.largest_px[k - 1] = std::max(d.largest_px[k - 1], d.largest_px[k]);
     PickEntry e;
     e.kind = PickEntry::Kind::TemplateItem;
     e.first_id = 0;

@@ -1,12 +1,13 @@
 #include "core/frame/culler.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace st::frame {
 
 Frustum::Frustum(const View& v)
     : origin_{v.origin[0], v.origin[1], v.origin[2]}, near_(v.near_nm), far_(v.far_nm), tan_x_(v.tan_half_x),
-      tan_y_(v.tan_half_y) {
+      tan_y_(v.tan_half_y), px_per_tan_(v.tan_half_y > 0 ? 0.5 * v.height / v.tan_half_y : 0) {
     // view is column-major: element (row i, column j) is view[j * 4 + i].
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) rot_[i * 3 + j] = v.view[static_cast<size_t>(j * 4 + i)];
@@ -29,6 +30,22 @@ bool Frustum::intersects(Vec3 c, double rad) const {
 void Frustum::test(const Vec3* centres, const float* radii, float uniform_radius, size_t n, std::vector<uint8_t>& out) const {
     out.resize(n);
     for (size_t i = 0; i < n; ++i) out[i] = intersects(centres[i], radii ? radii[i] : uniform_radius) ? 1 : 0;
+}
+
+double Frustum::largest_px(Vec3 c, double bound, double sphere) const {
+    const double p[3] = {c.x - origin_[0], c.y - origin_[1], c.z - origin_[2]};
+    const double nearest = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - bound + sphere;  // eye to a sphere's centre
+    if (nearest <= sphere * 1.001) return std::numeric_limits<double>::infinity();
+    const double half = std::asin(sphere / nearest);
+    const double corner = std::atan(std::sqrt(tan_x_ * tan_x_ + tan_y_ * tan_y_)) + half;
+    if (corner + half >= 0.5 * M_PI) return std::numeric_limits<double>::infinity();
+    return 2 * (std::tan(corner + half) - std::tan(corner - half)) * px_per_tan_ + 2;
+}
+
+double Frustum::axis_px(Vec3 c, double sphere) const {
+    const double p[3] = {c.x - origin_[0], c.y - origin_[1], c.z - origin_[2]};
+    const double d = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    return d > sphere ? 2 * std::tan(std::asin(sphere / d)) * px_per_tan_ : std::numeric_limits<double>::infinity();
 }
 
 std::vector<Range> visible_runs(const Genome& g, LevelId l, Range r, const Frustum& f) {

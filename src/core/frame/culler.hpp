@@ -16,11 +16,21 @@ public:
     bool intersects(Vec3 centre, double radius) const;
     // Flags for flat arrays of spheres (centres, radii; radii may be one value).
     void test(const Vec3* centres, const float* radii, float uniform_radius, size_t n, std::vector<uint8_t>& out) const;
+    // An upper bound on the on-screen size (pixels) of a sphere of radius
+    // `sphere` anywhere inside the bounding sphere (centre, bound): its
+    // silhouette's extent at the view's corner, doubled for a sprite grown
+    // at the edge (see shaders/impostor.glsl). Infinite when it may reach
+    // the eye. The renderer draws spheres under its point-size limit as
+    // point sprites and the rest as quads.
+    double largest_px(Vec3 centre, double bound, double sphere) const;
+    // The size on screen (pixels) of a sphere at `centre` on the view axis.
+    double axis_px(Vec3 centre, double sphere) const;
 
 private:
     double origin_[3];
     double rot_[9];  // world -> view rotation, row-major
     double near_, far_, tan_x_, tan_y_, kx_, ky_;
+    double px_per_tan_;  // pixels per unit of tan(angle) off the view axis
 };
 
 // Runs of elements of level l inside scope r whose parent's bounding sphere

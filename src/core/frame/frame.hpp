@@ -91,6 +91,8 @@ struct TemplateTables {
     uint32_t dna_atoms = 0;
     uint32_t first_strand = 0;  // nucleotides of the first DNA chain
     float radius = 0;           // of the sphere enclosing every atom
+    float largest_nucleotide = 0, largest_atom = 0;  // radii of the largest sphere of each table, nm
+    float median_nucleotide = 0, median_atom = 0;    // and of the median one
     size_t bytes() const {
         return (nucleotides.size() + atoms.size()) * sizeof(TemplateItem) + nucleotide_strand.size() + sizeof(*this);
     }
@@ -138,7 +140,9 @@ struct TemplateDraw {
     uint32_t items = 0;  // spheres per nucleosome (nucleotides [and cores], DNA atoms [and histone atoms])
     uint32_t parent_items = 0;  // atoms: spheres per nucleosome of the nucleotide layer they are masked by
     float histone_alpha = 0;    // coverage of the histone spheres (--histones; 0: not drawn)
-    std::vector<NucleosomeInstance> visible;
+    std::vector<NucleosomeInstance> visible;  // largest on screen first
+    std::vector<float> largest_px;  // per visible instance: bound on its spheres' size on screen (pixels), descending
+    std::vector<float> typical_px;  // per visible instance: its median sphere's size on the view axis (pixels), descending
     MaskId mask = MaskId::Nucleosome;  // or Nucleotide (atoms over nucleotides)
     Fade fade;                         // in nucleosome indices
 };

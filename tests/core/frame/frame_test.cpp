@@ -1,6 +1,7 @@
 // The frame layer without GL: culling against each plane of the view, runs
 // split by the view, colours per level and copy, mask targets, the pick
 // table at all eight levels, the cache's byte limit, and resizes.
+#include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
 
@@ -102,6 +103,34 @@ TEST(Culler, SphereJustInsideOrOutsideEachPlane) {
     EXPECT_TRUE(f.intersects({0, 0, -(1000 + 4.5f)}, r));  // reaches before the far plane
     EXPECT_FALSE(f.intersects({0, 0, -(1000 + 5.5f)}, r)); // wholly behind it
     EXPECT_FALSE(f.intersects({0, 0, 100}, r));            // behind the camera
+}
+
+TEST(Culler, LargestOnScreenBoundsEverySphereInside) {
+    // 100x100 pixels, 90 degrees: a unit of tan(angle) is 50 pixels. The
+    // bound holds for a sphere anywhere inside the bounding sphere, and is
+    // not wildly loose: a 1 nm sphere 100 nm ahead is 1 pixel across on the
+    // axis; the bound takes the view's corner (three times as wide at 54.7
+    // degrees off axis), doubles it for a sprite grown at the edge and adds
+    // the sprite's 2-pixel margin: 8.1.
+    const frame::Frustum f(simple_view());
+    const double bound = 10, sphere = 1;
+    const Vec3 centre{30, -20, -100};
+    const double px = f.largest_px(centre, bound, sphere);
+    for (int k = 0; k < 200; ++k) {
+        const double a = k * 2.399963, b = std::acos(1 - 2 * (k + 0.5) / 200);  // Fibonacci sphere
+        const Vec3 p{centre.x + static_cast<float>((bound - sphere) * std::sin(b) * std::cos(a)),
+                     centre.y + static_cast<float>((bound - sphere) * std::sin(b) * std::sin(a)),
+                     centre.z + static_cast<float>((bound - sphere) * std::cos(b))};
+        // Exact extent of the silhouette along x and y (tangents from the eye).
+        for (int axis = 0; axis < 2; ++axis) {
+            const double u = axis == 0 ? p.x : p.y, d = -p.z, t = std::sqrt(u * u + d * d - sphere * sphere);
+            const double ext = (u * t + sphere * d) / (d * t - sphere * u) - (u * t - sphere * d) / (d * t + sphere * u);
+            EXPECT_LE(ext * 50, px);
+        }
+    }
+    EXPECT_LT(f.largest_px({0, 0, -100}, 0, 1), 8.5);
+    EXPECT_GT(f.largest_px({0, 0, -100}, 0, 1), 1.0);
+    EXPECT_TRUE(std::isinf(f.largest_px({0, 0, -5}, 6, 1)));  // may reach the eye
 }
 
 TEST(Culler, FlatArraysGiveTheSameAnswers) {
@@ -446,4 +475,34 @@ TEST(Frame, JsonSaysWhatIsDrawn) {
     EXPECT_NE(s.find("\"pick_table\""), std::string::npos);
     EXPECT_NE(s.find("\"masked_by\""), std::string::npos);
     EXPECT_NE(s.find("\"linker\""), std::string::npos);
+}
+
+TEST(Frame, TemplateInstancesLargestOnScreenFirst) {
+    // The renderer draws point sprites for spheres under its point-size limit
+    // and quads for the rest, from a prefix of the instances: the frame lists
+    // them with a bound on their spheres' size on screen, largest first.
+    Journey j;
+    for (double s : {4.0, 6.0, 7.0}) {
+        const frame::Frame f = j.at(s, {640, 360});
+        const frame::TemplateDraw& d = f.layers.back().templates.at(0);
+        ASSERT_EQ(d.largest_px.size(), d.visible.size());
+        ASSERT_GT(d.visible.size(), 5u);
+        EXPECT_TRUE(std::is_sorted(d.largest_px.rbegin(), d.largest_px.rend())) << s;
+        ASSERT_EQ(d.typical_px.size(), d.visible.size());
+        EXPECT_TRUE(std::is_sorted(d.typical_px.rbegin(), d.typical_px.rend())) << s;  // the same order: by distance
+        for (size_t k = 0; k < d.visible.size(); ++k) EXPECT_LT(d.typical_px[k], d.largest_px[k]);
+        const frame::Frustum fr(f.view);
+        const auto& t = *d.tables;
+        const float largest = d.atoms ? t.largest_atom : t.largest_nucleotide;
+        EXPECT_GT(largest, 0.1f);
+        for (size_t k = 0; k < d.visible.size(); ++k) {
+            const auto& n = d.visible[k];
+            const auto bound = static_cast<float>(std::min(1e30, fr.largest_px({n.pos[0], n.pos[1], n.pos[2]}, t.radius, largest)));
+            EXPECT_GE(d.largest_px[k], bound);  // raised to the next one's where rounding broke the order
+            EXPECT_LE(d.largest_px[k], bound * 1.0001f);
+        }
+        // Most instances are small enough for sprites at these levels.
+        const auto small = std::count_if(d.largest_px.begin(), d.largest_px.end(), [](float px) { return px < 127; });
+        EXPECT_GT(small, static_cast<long>(d.visible.size() / 2)) << s;
+    }
 }
