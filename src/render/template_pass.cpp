@@ -48,14 +48,15 @@ GLuint table_texture(const std::vector<frame::TemplateItem>& items, size_t& byte
 
 }  // namespace
 
-TemplatePass::TemplatePass(GlApi api)
-    : prog_(api, "template.vert", "sphere.frag"), scene_(prog_), template_(prog_.uniform("u_template")),
-      bases_(prog_.uniform("u_bases")), items_(prog_.uniform("u_items")), parent_items_(prog_.uniform("u_parent_items")),
-      mask_mode_(prog_.uniform("u_mask_mode")), radius_scale_(prog_.uniform("u_radius_scale")),
-      base_colours_(prog_.uniform("u_base_colours")), element_colours_(prog_.uniform("u_element_colours")),
-      histone_colours_(prog_.uniform("u_histone_colours")), histone_alpha_(prog_.uniform("u_histone_alpha")),
-      parent_nucleotides_(prog_.uniform("u_parent_nucleotides")), points_(prog_.uniform("u_points")),
-      point_limit_(prog_.uniform("u_point_limit")), viewport_(prog_.uniform("u_viewport")), api_(api) {
+TemplatePass::Shading::Shading(GlApi api, const char* fragment)
+    : prog(api, "template.vert", fragment), scene(prog), table(prog.uniform("u_template")), bases(prog.uniform("u_bases")),
+      items(prog.uniform("u_items")), parent_items(prog.uniform("u_parent_items")), mask_mode(prog.uniform("u_mask_mode")),
+      radius_scale(prog.uniform("u_radius_scale")), base_colours(prog.uniform("u_base_colours")),
+      element_colours(prog.uniform("u_element_colours")), histone_colours(prog.uniform("u_histone_colours")),
+      histone_alpha(prog.uniform("u_histone_alpha")), parent_nucleotides(prog.uniform("u_parent_nucleotides")),
+      points(prog.uniform("u_points")), point_limit(prog.uniform("u_point_limit")), viewport(prog.uniform("u_viewport")) {}
+
+TemplatePass::TemplatePass(GlApi api) : quads_(api, "sphere.frag"), sprites_(api, "sprite.frag"), api_(api) {
     glGenVertexArrays(1, &vao_);
     glGenBuffers(1, &instances_);
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture_);
@@ -89,23 +90,30 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
             check_gl("strand bases");
             return tex;
         });
-        prog_.use();
-        scene_.set(v, l, t, d.fade);
-        glUniform3fv(base_colours_, 6, &t.bases[0].r);
-        glUniform3fv(element_colours_, 6, &t.elements[0].r);
-        glUniform3fv(histone_colours_, 4, &t.histones[0].r);
-        glUniform1f(histone_alpha_, d.histone_alpha);
-        glUniform1ui(parent_nucleotides_, tt.nucleotide_count);
+        // Both programs get the same uniforms; `points` and `limit` say
+        // which spheres a draw takes (see template.vert).
+        auto use = [&](const Shading& sh, bool points, float limit) {
+            sh.prog.use();
+            sh.scene.set(v, l, t, d.fade);
+            glUniform3fv(sh.base_colours, 6, &t.bases[0].r);
+            glUniform3fv(sh.element_colours, 6, &t.elements[0].r);
+            glUniform3fv(sh.histone_colours, 4, &t.histones[0].r);
+            glUniform1f(sh.histone_alpha, d.histone_alpha);
+            glUniform1ui(sh.parent_nucleotides, tt.nucleotide_count);
+            glUniform1i(sh.table, 0);
+            glUniform1i(sh.bases, 1);
+            glUniform1ui(sh.items, d.items);
+            glUniform1ui(sh.parent_items, d.parent_items);
+            glUniform1i(sh.mask_mode, d.mask == frame::MaskId::Nucleotide ? 1 : 0);
+            glUniform1f(sh.radius_scale, 1.0f);
+            glUniform2f(sh.viewport, static_cast<float>(v.width), static_cast<float>(v.height));
+            glUniform1i(sh.points, points ? 1 : 0);
+            glUniform1f(sh.point_limit, limit);
+        };
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, table);
-        glUniform1i(template_, 0);
         glActiveTexture(GL_TEXTURE1);
         glBindTexture(GL_TEXTURE_2D, bases);
-        glUniform1i(bases_, 1);
-        glUniform1ui(items_, d.items);
-        glUniform1ui(parent_items_, d.parent_items);
-        glUniform1i(mask_mode_, d.mask == frame::MaskId::Nucleotide ? 1 : 0);
-        glUniform1f(radius_scale_, 1.0f);
         glBindVertexArray(vao_);
         glBindBuffer(GL_ARRAY_BUFFER, instances_);
         glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(d.visible.size() * sizeof(frame::NucleosomeInstance)),
@@ -134,23 +142,20 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
         const GLsizei big = point_limit_px_ > 0 ? first_below(d.largest_px, point_limit_px_ - 1) : 0;
         const float sprite_min = d.atoms ? kAtomSpriteMinPx : kNucleotideSpriteMinPx;
         const GLsizei sprites_end = point_limit_px_ > 0 ? first_below(d.typical_px, sprite_min) : 0;
-        glUniform2f(viewport_, static_cast<float>(v.width), static_cast<float>(v.height));
         if (sprites_end > 0) {
             if (api_ == GlApi::Desktop33) glEnable(GL_PROGRAM_POINT_SIZE);  // always on in ES
-            glUniform1f(point_limit_, point_limit_px_);
-            glUniform1i(points_, 1);
+            use(sprites_, true, point_limit_px_);
             glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(d.items), sprites_end);
             ++draws;
             if (big > 0) {
-                glUniform1i(points_, 0);
+                use(quads_, false, point_limit_px_);
                 glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), big);
                 ++draws;
             }
         }
         if (sprites_end < count) {
             set_instance_attributes(static_cast<size_t>(sprites_end));
-            glUniform1f(point_limit_, 0.0f);
-            glUniform1i(points_, 0);
+            use(quads_, false, 0.0f);
             glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), count - sprites_end);
             ++draws;
         }

@@ -18,10 +18,18 @@ public:
     uint64_t draw(const frame::View& v, const frame::Layer& l, const frame::Theme& t, GpuCache& gpu, int& draws);
 
 private:
-    Program prog_;
-    SceneUniforms scene_;
-    GLint template_, bases_, items_, parent_items_, mask_mode_, radius_scale_, base_colours_, element_colours_, histone_colours_, histone_alpha_, parent_nucleotides_, points_,
-        point_limit_, viewport_;
+    // template.vert with one of the two fragment shaders: quads (sphere.frag)
+    // or point sprites (sprite.frag); separate programs, so that neither
+    // fragment shader pays a branch for the other (17% of the fibers-to-
+    // nucleosomes frame, where the sphere pass shares sphere.frag).
+    struct Shading {
+        Shading(GlApi api, const char* fragment);
+        Program prog;
+        SceneUniforms scene;
+        GLint table, bases, items, parent_items, mask_mode, radius_scale, base_colours, element_colours, histone_colours,
+            histone_alpha, parent_nucleotides, points, point_limit, viewport;
+    };
+    Shading quads_, sprites_;
     GLuint vao_ = 0, instances_ = 0;
     GLint max_texture_ = 0;
     float point_limit_px_ = 0;  // largest point sprite drawn (0: quads only)
