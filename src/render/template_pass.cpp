@@ -11,8 +11,8 @@
 namespace st::render {
 namespace {
 
-// Point sprites up to this side (pixels; llvmpipe allows 255), quads above:
-// a larger sprite is no cheaper than a quad and wastes more of its corners.
+// Point sprites up to this side (pixels; llvmpipe allows 255), quads above,
+// where six vertices are a small part of a sphere's cost (chosen, not tuned).
 constexpr float kMaxSpritePx = 128;
 constexpr float kMinSpritePx = 8;  // a smaller GL limit: quads only
 // Below this typical (median) sphere size a sprite costs llvmpipe more than
