@@ -2,7 +2,8 @@
 // orientation), and per instance every sphere of the nucleosome template
 // (nucleotides or atoms), fetched from a texture by gl_VertexID: a point
 // sprite per sphere (u_points), or six vertices (two triangles) for the
-// spheres too large for a sprite. The fragment stage is sphere.frag.
+// spheres too large or too small for a sprite. The fragment stage is
+// sprite.frag for sprites, sphere.frag for quads.
 layout(location = 0) in vec3 a_pos;      // nucleosome centre, nm
 layout(location = 1) in vec3 a_rot0;     // rows of the template-to-world rotation
 layout(location = 2) in vec3 a_rot1;
@@ -95,7 +96,7 @@ void main() {
         bool drawn = !culled && sprite > 0.0 && sprite <= u_point_limit;
         gl_PointSize = drawn ? sprite : 1.0;
         gl_Position = drawn ? vec4(sprite_centre, 0.0, 1.0) : vec4(0.0, 0.0, 2.0, 1.0);
-        v_ray = c;  // unused: sphere.frag casts the ray through the pixel
+        v_ray = c;  // unused: sprite.frag casts the ray through the pixel
         return;
     }
     // After a point draw: only what it left out (a pixel of overlap, drawn

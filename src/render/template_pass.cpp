@@ -139,9 +139,10 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
         auto first_below = [](const std::vector<float>& px, float limit) {
             return static_cast<GLsizei>(std::upper_bound(px.begin(), px.end(), limit, std::greater<>()) - px.begin());
         };
-        const GLsizei big = point_limit_px_ > 0 ? first_below(d.largest_px, point_limit_px_ - 1) : 0;
         const float sprite_min = d.atoms ? kAtomSpriteMinPx : kNucleotideSpriteMinPx;
         const GLsizei sprites_end = point_limit_px_ > 0 ? first_below(d.typical_px, sprite_min) : 0;
+        // The suffix's quads draw every sphere of theirs: the big quads stop where it starts.
+        const GLsizei big = std::min(sprites_end, point_limit_px_ > 0 ? first_below(d.largest_px, point_limit_px_ - 1) : 0);
         if (sprites_end > 0) {
             if (api_ == GlApi::Desktop33) glEnable(GL_PROGRAM_POINT_SIZE);  // always on in ES
             use(sprites_, true, point_limit_px_);

@@ -107,10 +107,10 @@ TemplateTables make_tables(const molecule::NucleosomeTemplate& t, uint64_t key) 
         tt.atoms.push_back({a.pos.x, a.pos.y, a.pos.z, a.radius, static_cast<float>(element_colour_index(a.element)),
                             static_cast<float>(a.nucleotide), code(t.nucleotides[a.nucleotide].base), static_cast<float>(a.element)});
     tt.dna_atoms = static_cast<uint32_t>(tt.atoms.size());
-    for (const auto& n : tt.nucleotides) tt.largest_nucleotide = std::max(tt.largest_nucleotide, n.r);
     for (const auto& a : t.protein_atoms)
         tt.atoms.push_back({a.pos.x, a.pos.y, a.pos.z, a.radius, static_cast<float>(element_colour_index(a.element)),
                             -1.f - static_cast<float>(a.chain), 5.f, static_cast<float>(a.element)});
+    for (const auto& n : tt.nucleotides) tt.largest_nucleotide = std::max(tt.largest_nucleotide, n.r);
     for (const auto& a : tt.atoms) tt.largest_atom = std::max(tt.largest_atom, a.r);
     auto median_radius = [](const std::vector<TemplateItem>& items) {
         std::vector<float> r;

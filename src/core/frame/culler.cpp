@@ -32,9 +32,13 @@ void Frustum::test(const Vec3* centres, const float* radii, float uniform_radius
     for (size_t i = 0; i < n; ++i) out[i] = intersects(centres[i], radii ? radii[i] : uniform_radius) ? 1 : 0;
 }
 
-double Frustum::largest_px(Vec3 c, double bound, double sphere) const {
+double Frustum::eye_distance(Vec3 c) const {
     const double p[3] = {c.x - origin_[0], c.y - origin_[1], c.z - origin_[2]};
-    const double nearest = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - bound + sphere;  // eye to a sphere's centre
+    return std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+}
+
+double Frustum::largest_px(Vec3 c, double bound, double sphere) const {
+    const double nearest = eye_distance(c) - bound + sphere;  // eye to a sphere's centre
     if (nearest <= sphere * 1.001) return std::numeric_limits<double>::infinity();
     const double half = std::asin(sphere / nearest);
     const double corner = std::atan(std::sqrt(tan_x_ * tan_x_ + tan_y_ * tan_y_)) + half;
@@ -43,8 +47,7 @@ double Frustum::largest_px(Vec3 c, double bound, double sphere) const {
 }
 
 double Frustum::axis_px(Vec3 c, double sphere) const {
-    const double p[3] = {c.x - origin_[0], c.y - origin_[1], c.z - origin_[2]};
-    const double d = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    const double d = eye_distance(c);
     return d > sphere ? 2 * std::tan(std::asin(sphere / d)) * px_per_tan_ : std::numeric_limits<double>::infinity();
 }
 

@@ -27,6 +27,7 @@ public:
     double axis_px(Vec3 centre, double sphere) const;
 
 private:
+    double eye_distance(Vec3 centre) const;
     double origin_[3];
     double rot_[9];  // world -> view rotation, row-major
     double near_, far_, tan_x_, tan_y_, kx_, ky_;
