@@ -2,11 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace st::frame {
 namespace {
 
 constexpr float kPickOpacity = 0.5f;
+constexpr char kBaseLetters[] = "ACGTN";
+
+char base_letter(uint32_t code) { return kBaseLetters[std::min<uint32_t>(code, 4)]; }
 
 bool shows(const Frame& f, const PixelIds& ids, size_t li) {
     if (li >= ids.size() || ids[li][0] == kNoId) return false;
@@ -31,6 +35,7 @@ PickResult resolve_entry(const Genome& g, const PickEntry& e, uint32_t id, int l
             r.level = LevelId::Nucleosome;
             r.element = e.strand->links.items[local].parent;
             r.bp = genomic_range(g, r.level, r.element).end;
+            r.base = base_letter((e.strand->links.items[local].colour >> kColourBaseShift) & 0xFFu);
             break;
         }
         case PickEntry::Kind::TemplateItem: {
@@ -58,6 +63,14 @@ PickResult resolve_entry(const Genome& g, const PickEntry& e, uint32_t id, int l
                 const uint32_t first = t.first_strand;
                 const uint32_t k = r.nucleotide;
                 r.bp = start + (k < first ? k : first - 1 - std::min(first - 1, k - first));
+                const size_t n = t.nucleotide_count;
+                const size_t at = e.strand && r.element >= e.strand->nucleosomes.begin
+                                      ? static_cast<size_t>(r.element - e.strand->nucleosomes.begin) * n + k
+                                      : SIZE_MAX;
+                if (k < n && at < e.strand->bases.size())
+                    r.base = base_letter(e.strand->bases[at]);
+                else
+                    r.base = base_letter(static_cast<uint32_t>(std::lround(t.nucleotides[k].base)));
             }
             break;
         }

@@ -29,6 +29,7 @@ struct PickResult {
     int histone_chain = -1;               // its protein chain in the template (1AOI: A-H)
     uint8_t strand = 0;                   // DNA chain of the nucleotide (0 or 1)
     uint32_t bp = 0;                      // genomic position: the base's, or the element's start
+    char base = 0;                        // nucleotides, their atoms, linker DNA: A, C, G, T or N as drawn; else 0
     bool hit() const { return what != What::None; }
 };
 

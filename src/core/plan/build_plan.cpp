@@ -291,6 +291,27 @@ Focus resolve_focus(const Genome& g, const FocusSpec& spec, const scale::ScalePa
     return f;
 }
 
+Vec3d base_view_dir(const Focus& focus, double camera_scale) {
+    // The coarse line of sight turns into the fine one while the nucleosomes appear.
+    return slerp(focus.view_dir, focus.view_dir_fine, smoothstep01(camera_scale - 3));
+}
+
+void fit_clip_planes(Camera& cam, const GenomeFrame& gf) {
+    const double to_centre = length(sub(cam.eye, gf.centre));
+    cam.near_nm = std::max(cam.distance_nm * kNearFraction, to_centre - gf.radius_nm);
+    cam.far_nm = std::max(cam.near_nm * 2, (to_centre + gf.radius_nm) * kFarMargin);
+}
+
+void orbit_for_direction(Vec3d base, Vec3d dir, double& azimuth_deg, double& elevation_deg) {
+    const double hb = std::atan2(base.x, base.z), hd = std::atan2(dir.x, dir.z);
+    const double eb = std::atan2(base.y, std::hypot(base.x, base.z)), ed = std::atan2(dir.y, std::hypot(dir.x, dir.z));
+    double az = (hd - hb) * 180 / M_PI;
+    while (az > 180) az -= 360;
+    while (az < -180) az += 360;
+    azimuth_deg = az;
+    elevation_deg = (ed - eb) * 180 / M_PI;
+}
+
 RenderPlan build_plan(const Genome& g, double s, double offset, const Focus& focus, const scale::ScaleParams& p) {
     RenderPlan plan;
     const double top = scale::kSemanticCount - 1;
@@ -318,8 +339,7 @@ RenderPlan build_plan(const Genome& g, double s, double offset, const Focus& foc
     if (focus.nucleosome) cam.target = lerp(cam.target, focus.nucleosome_point, smoothstep01(cs - 3));
     cam.onto_nucleotide = focus.nucleosome ? static_cast<float>(smoothstep01(cs - 5)) : 0.f;
     const double az = p.azimuth_deg * M_PI / 180, el = p.elevation_deg * M_PI / 180;
-    // The coarse line of sight turns into the fine one while the nucleosomes appear.
-    const Vec3d base = slerp(focus.view_dir, focus.view_dir_fine, smoothstep01(cs - 3));
+    const Vec3d base = base_view_dir(focus, cs);
     // Rotate base by the azimuth about the vertical axis, then tilt it up by the elevation.
     Vec3d d1{base.x * std::cos(az) + base.z * std::sin(az), base.y, -base.x * std::sin(az) + base.z * std::cos(az)};
     const double hl = std::sqrt(d1.x * d1.x + d1.z * d1.z);
@@ -332,14 +352,13 @@ RenderPlan build_plan(const Genome& g, double s, double offset, const Focus& foc
     // Near and far enclose the whole genome (no section: what keeps the
     // focus visible is the scope of Table 1 and the line of sight); the near
     // plane stays a small fraction of the distance away for depth precision.
+    fit_clip_planes(cam, gf);
     const double to_centre = length(sub(cam.eye, gf.centre));
     // The near fade sets in over the chromosome level (the nucleus is seen
     // from outside until then, the focus chromosome in front).
     const double near_fade = p.near_fade * smoothstep01(cs - 1);
     cam.near_fade_nm[0] = near_fade * cam.distance_nm;
     cam.near_fade_nm[1] = 1.5 * near_fade * cam.distance_nm;
-    cam.near_nm = std::max(cam.distance_nm * kNearFraction, to_centre - gf.radius_nm);
-    cam.far_nm = std::max(cam.near_nm * 2, (to_centre + gf.radius_nm) * kFarMargin);
     if (near_fade > 0 && to_centre - gf.radius_nm < cam.near_fade_nm[1])
         plan.notes.push_back(fmt::format("near fade: nothing nearer the camera than {:.3g} nm is drawn, and what lies up to {:.3g} nm "
                                          "grows back (--near-fade {}: depth cue, the focus is {:.3g} nm away)",

@@ -112,6 +112,17 @@ Focus resolve_focus(const Genome& g, const FocusSpec& spec, const scale::ScalePa
 // Parses "chr7", "chr7:55000000", "chr7#1:1000" (copy 1); throws std::invalid_argument.
 FocusSpec parse_focus(const std::string& text);
 
+// The direction from the focus toward the camera at a camera scale, before
+// the user's azimuth and elevation (the coarse line of sight turning into
+// the fine one over 3-4).
+Vec3d base_view_dir(const Focus& focus, double camera_scale);
+// Near and far planes enclosing the genome from the camera's eye, the near
+// plane at least a small fraction of the focus distance away.
+void fit_clip_planes(Camera& camera, const GenomeFrame& gf);
+// The azimuth and elevation (degrees) that turn the line of sight `base`
+// into `dir` the way build_plan turns it (about the vertical, then up).
+void orbit_for_direction(Vec3d base, Vec3d dir, double& azimuth_deg, double& elevation_deg);
+
 // The plan of one frame at camera scale s (0..7) with the user's scale offset.
 RenderPlan build_plan(const Genome& g, double s, double offset, const Focus& focus, const scale::ScaleParams& p);
 
