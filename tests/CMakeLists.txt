@@ -11,8 +11,9 @@ add_executable(st_tests
   core/io/memory_test.cpp
   core/plan/plan_test.cpp
   core/molecule/template_test.cpp
-  core/frame/frame_test.cpp)
-target_link_libraries(st_tests PRIVATE st_frame st_molecule st_io_files st_core st_warnings_base GTest::gtest_main)
+  core/frame/frame_test.cpp
+  core/app/app_test.cpp)
+target_link_libraries(st_tests PRIVATE st_app st_frame st_molecule st_io_files st_core st_warnings_base GTest::gtest_main)
 target_compile_definitions(st_tests PRIVATE
   ST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
@@ -44,7 +45,7 @@ endforeach()
 # The libraries a browser build links call no POSIX file function and no htslib.
 set(ST_BROWSER_LIBS $<TARGET_FILE:st_core> $<TARGET_FILE:st_template_io> $<TARGET_FILE:st_molecule>)
 if(TARGET st_frame)
-  list(APPEND ST_BROWSER_LIBS $<TARGET_FILE:st_frame>)
+  list(APPEND ST_BROWSER_LIBS $<TARGET_FILE:st_frame> $<TARGET_FILE:st_app>)
 endif()
 add_test(NAME layering.browser_core_symbols
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_symbols.sh ${CMAKE_NM} ${ST_BROWSER_LIBS})
@@ -64,3 +65,4 @@ if(ST_RENDER)
             bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_render_test.sh)
   set_tests_properties(gl.cli_render PROPERTIES LABELS gl TIMEOUT 600)
 endif()
+

@@ -1,4 +1,16 @@
 # scaletrotter: the command line. Thin: parses input, calls st_core (files through st_io_files).
-add_executable(scaletrotter main.cpp commands.cpp options.cpp render_commands.cpp scene.cpp assets.cpp builtin.cpp progress.cpp summary.cpp)
-target_link_libraries(scaletrotter PRIVATE st_core st_io_files st_molecule st_frame st_render st_warnings CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
+# st_cli_common: what the commands and the viewer share: the one option
+# vocabulary (options, view_options), the built-in genome with progress,
+# the assets, the headless scene.
+add_library(st_cli_common STATIC options.cpp view_options.cpp assets.cpp builtin.cpp progress.cpp scene.cpp)
+target_include_directories(st_cli_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(st_cli_common PUBLIC st_core st_io_files st_molecule st_frame st_render CLI11::CLI11 spdlog::spdlog
+                      PRIVATE st_warnings nlohmann_json::nlohmann_json)
+
+add_executable(scaletrotter main.cpp commands.cpp render_commands.cpp summary.cpp)
+target_link_libraries(scaletrotter PRIVATE st_cli_common st_warnings nlohmann_json::nlohmann_json)
+if(TARGET st_viewer)
+  target_link_libraries(scaletrotter PRIVATE st_viewer)
+  target_compile_definitions(scaletrotter PRIVATE ST_HAVE_VIEWER=1)
+endif()
 set_target_properties(scaletrotter PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -10,8 +10,9 @@
 
 namespace st::cli {
 
-Genome generate_with_progress(const synth::GeneratorOptions& o);
+// `also` (optional) hears the progress too (the viewer's progress bar).
+Genome generate_with_progress(const synth::GeneratorOptions& o, const synth::Progress& also = {});
 // From the cache, or generated and cached; `notes` says which (and why).
-Genome builtin_genome(const synth::GeneratorOptions& o, std::vector<std::string>& notes);
+Genome builtin_genome(const synth::GeneratorOptions& o, std::vector<std::string>& notes, const synth::Progress& also = {});
 
 }  // namespace st::cli

@@ -151,7 +151,7 @@ synth::GeneratorOptions generator_options(const GenomeOptions& o) {
     return g;
 }
 
-LoadedGenome load_genome(const GenomeOptions& o) {
+LoadedGenome load_genome(const GenomeOptions& o, const synth::Progress& progress) {
     LoadedGenome r;
     if (!o.file.empty()) {
         io::ImportReport report;
@@ -162,7 +162,7 @@ LoadedGenome load_genome(const GenomeOptions& o) {
     }
     const synth::GeneratorOptions g = generator_options(o);
     r.source = fmt::format("built-in genome (preset {}, seed {})", o.preset, o.seed);
-    r.genome = o.cache ? builtin_genome(g, r.notes) : generate_with_progress(g);
+    r.genome = o.cache ? builtin_genome(g, r.notes, progress) : generate_with_progress(g, progress);
     return r;
 }
 

@@ -60,7 +60,8 @@ struct LoadedGenome {
 
 // The genome the options describe: the file through io::load_genome with the
 // import options, or the built-in genome (cached unless o.cache is false).
-LoadedGenome load_genome(const GenomeOptions& o);
+// `progress` (optional) hears the generator's progress (from its threads).
+LoadedGenome load_genome(const GenomeOptions& o, const synth::Progress& progress = {});
 // The same, logging the notes; for commands that only draw or plan it.
 Genome load_source(const GenomeOptions& o);
 

@@ -23,64 +23,9 @@
 #include "core/frame/frame_json.hpp"
 #include "render/renderer.hpp"
 #include "scene.hpp"
+#include "view_options.hpp"
 
 namespace st::cli {
-namespace {
-
-struct ViewOpts {
-    GenomeOptions source;  // the genome to show: a file, or the built-in genome (cached)
-    std::string template_file;
-    std::string fasta_file;
-    std::string focus;
-    double offset = 0;
-    scale::ScaleParams params;
-};
-
-void add_view_options(CLI::App* c, ViewOpts& v) {
-    add_genome_options(c, v.source, GenomeUse::FileOrBuiltin);
-    c->add_option("--template", v.template_file, "nucleosome structure (PDB or mmCIF) placed at every nucleosome; default: PDB 1AOI");
-    c->add_option("--fasta", v.fasta_file, "reference FASTA (indexed with faidx) for the nucleotide letters; default: the template's sequence");
-    c->add_option("--focus", v.focus, "focus chromosome or position: chr7, chr7:55000000, chr7#1 (second copy)");
-    c->add_option("--offset", v.offset, "scale offset: changes the representation, not the size on screen")
-        ->capture_default_str();
-    for (const auto& spec : scale::param_specs())
-        c->add_option(std::string("--") + spec.name, v.params.*(spec.field), spec.help)
-            ->capture_default_str()
-            ->check(CLI::Range(spec.min, spec.max));
-}
-
-// A scale given as a number (0..7) or a level name.
-double parse_scale(const std::string& text) {
-    if (auto s = scale::semantic_from_name(text)) return static_cast<double>(*s);
-    try {
-        size_t used = 0;
-        const double v = std::stod(text, &used);
-        if (used == text.size() && v >= 0 && v <= scale::kSemanticCount - 1) return v;
-    } catch (const std::exception&) {
-    }
-    std::string names;
-    for (const auto& r : scale::semantic_table()) names += std::string(names.empty() ? "" : ", ") + std::string(r.name);
-    throw CLI::ValidationError("scale", fmt::format("'{}' is neither a number from 0 to 7 nor a level ({})", text, names));
-}
-
-void parse_size(const std::string& s, int& w, int& h) {
-    if (std::sscanf(s.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16 || w > 8192 || h > 8192)
-        throw CLI::ValidationError("--size", "expected WIDTHxHEIGHT, e.g. 1280x720 (16 to 8192)");
-}
-
-plan::Focus focus_for(const Genome& g, const ViewOpts& v) {
-    try {
-        return plan::resolve_focus(g, v.focus.empty() ? plan::FocusSpec{} : plan::parse_focus(v.focus), v.params);
-    } catch (const std::invalid_argument& e) {
-        throw std::runtime_error(std::string("--focus: ") + e.what());
-    }
-}
-
-void check_params(const scale::ScaleParams& p) {
-    if (auto err = scale::check(p); !err.empty()) throw CLI::ValidationError("parameters", err);
-}
-
-}  // namespace
 
 void add_plan(CLI::App& app, Action& action) {
     auto* c = app.add_subcommand("plan", "print the render plan of one point of the journey (what a frame draws)");
@@ -90,8 +35,8 @@ void add_plan(CLI::App& app, Action& action) {
     add_view_options(c, *v);
     c->add_option("--scale", *scale_text, "scale: 0..7 or a level name (nucleus, chromosome, ..., atoms)")->capture_default_str();
     c->add_flag("--json", *json, "print JSON (the default is a short summary)");
-    c->callback([&action, v, scale_text, json] {
-        check_params(v->params);
+    c->callback([&action, c, v, scale_text, json] {
+        resolve_params(c, *v);
         const double s = parse_scale(*scale_text);
         action = [v, s, json] {
             const Genome g = load_source(v->source);
@@ -202,8 +147,8 @@ void add_render(CLI::App& app, Action& action) {
                                        "frame time and each pass's share")
         ->check(CLI::Range(1, 100000));
     c->add_flag("--json", *json, "with --repeat: print the times as JSON");
-    c->callback([&action, v, scale_text, size, out, repeat, json] {
-        check_params(v->params);
+    c->callback([&action, c, v, scale_text, size, out, repeat, json] {
+        resolve_params(c, *v);
         if (out->empty() && *repeat == 0) throw CLI::RequiredError("--output (or --repeat N)");
         if (*json && *repeat == 0) throw CLI::ValidationError("--json", "needs --repeat N");
         const double s = parse_scale(*scale_text);
@@ -243,8 +188,8 @@ void add_tour(CLI::App& app, Action& action) {
     c->add_option("--fps", *fps, "frames per second")->capture_default_str()->check(CLI::Range(1, 240));
     c->add_option("--size", *size, "frame size WIDTHxHEIGHT")->capture_default_str();
     c->add_option("-o,--output", *out, "output: a video (.mp4, .mkv, .webm) or a folder for PNG frames")->required();
-    c->callback([&action, v, from, to, seconds, fps, size, out] {
-        check_params(v->params);
+    c->callback([&action, c, v, from, to, seconds, fps, size, out] {
+        resolve_params(c, *v);
         const double s0 = parse_scale(*from), s1 = parse_scale(*to);
         int w = 0, h = 0;
         parse_size(*size, w, h);
@@ -316,8 +261,8 @@ void add_frame(CLI::App& app, Action& action) {
     c->add_option("--scale", *scale_text, "scale: 0..7 or a level name")->capture_default_str();
     c->add_option("--size", *size, "viewport WIDTHxHEIGHT")->capture_default_str();
     c->add_flag("--json", *json, "print JSON (the default is a short summary)");
-    c->callback([&action, v, scale_text, size, json] {
-        check_params(v->params);
+    c->callback([&action, c, v, scale_text, size, json] {
+        resolve_params(c, *v);
         const double s = parse_scale(*scale_text);
         int w = 0, h = 0;
         parse_size(*size, w, h);

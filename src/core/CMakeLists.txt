@@ -30,6 +30,10 @@ add_custom_command(
           ${PROJECT_SOURCE_DIR}/data/genome/hg38.chrom.sizes
           ${PROJECT_SOURCE_DIR}/data/genome/gene_counts.tsv
           ${PROJECT_SOURCE_DIR}/data/pdb/1AOI.pdb
+          ${PROJECT_SOURCE_DIR}/data/genome/genes_GRCh38.tsv
+          ${PROJECT_SOURCE_DIR}/data/genome/hg38.cytoBandIdeo.txt
+          ${PROJECT_SOURCE_DIR}/data/presets/teaching.json
+          ${PROJECT_SOURCE_DIR}/data/presets/expert.json
   COMMENT "Embedding data/genome")
 
 add_library(st_core STATIC
@@ -50,6 +54,7 @@ add_library(st_core STATIC
   synth/generator.cpp
   analysis/genome_stats.cpp
   scale/params.cpp
+  scale/params_json.cpp
   scale/semantic.cpp
   plan/build_plan.cpp
   plan/plan_json.cpp
@@ -93,6 +98,22 @@ add_library(st_frame STATIC
 target_include_directories(st_frame PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(st_frame PUBLIC st_core PRIVATE st_molecule st_warnings glm::glm nlohmann_json::nlohmann_json)
 st_core_library(st_frame)
+
+# st_app: what the interactive viewer does that is not drawing: the camera
+# controller (Navigator), input events to actions, the search box, the gene
+# table and cytobands, the hover text, the script replay's parser and
+# expectations. GL-free and window-free (the poison and link checks cover
+# it), browser-linkable: apps/viewer and apps/web wire a window to it.
+add_library(st_app STATIC
+  app/genes.cpp
+  app/search.cpp
+  app/describe.cpp
+  app/navigator.cpp
+  app/input.cpp
+  app/script.cpp)
+target_include_directories(st_app PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${FAST_FLOAT_INCLUDE})
+target_link_libraries(st_app PUBLIC st_core st_frame PRIVATE st_warnings)
+st_core_library(st_app)
 
 # st_io_files: everything that opens, maps or writes files.
 add_library(st_io_files STATIC

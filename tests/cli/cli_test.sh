@@ -140,5 +140,23 @@ check frame-cell 0 "$bin" frame "$cell" --nm-per-unit 1000 --assembly hg19 --sca
 expect_eq frame-cell-palette "$(jq '.theme.palette | length' "$tmp/out")" 18
 check frame-bad-size 2 "$bin" frame --preset mini --size 0x0
 
+# Parameter presets (--params): a built-in one or a file as the viewer saves
+# it; parameters given one by one win; a bad preset is a usage error.
+check params-default 0 "$bin" frame --preset mini --scale 1 --json
+expect_eq params-default-highlight "$(jq -c '[.layers[].highlight_amount | . * 100 | round]' "$tmp/out")" "[22]"
+check params-teaching 0 "$bin" frame --preset mini --scale 1 --json --params teaching
+expect_eq params-teaching-highlight "$(jq -c '[.layers[].highlight_amount | . * 100 | round]' "$tmp/out")" "[30]"
+check params-override 0 "$bin" frame --preset mini --scale 1 --json --params teaching --highlight 0.5
+expect_eq params-override-highlight "$(jq -c '[.layers[].highlight_amount | . * 100 | round]' "$tmp/out")" "[50]"
+echo '{"params": {"highlight": 0.4, "fov": 30}}' >"$tmp/p.json"
+check params-file 0 "$bin" frame --preset mini --scale 1 --json --params "$tmp/p.json"
+expect_eq params-file-highlight "$(jq -c '[.layers[].highlight_amount | . * 100 | round]' "$tmp/out")" "[40]"
+echo '{"params": {"highlight": 3}}' >"$tmp/bad.json"
+check params-out-of-range 2 "$bin" plan --preset mini --params "$tmp/bad.json"
+expect_text params-out-of-range-msg "$tmp/err" "highlight = 3 is outside [0, 1]"
+echo '{"params": {"glow": 1}}' >"$tmp/bad2.json"
+check params-unknown 2 "$bin" plan --preset mini --params "$tmp/bad2.json"
+expect_text params-unknown-msg "$tmp/err" "unknown parameter 'glow'"
+
 echo "cli: $pass passed, $fail failed"
 [ "$fail" = 0 ]

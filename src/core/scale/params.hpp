@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace st::scale {
@@ -48,5 +49,19 @@ struct ParamSpec {
 const std::vector<ParamSpec>& param_specs();
 // Checks every parameter against its range and the phase order; "" or the problem.
 std::string check(const ScaleParams& p);
+
+}  // namespace st::scale
+
+namespace st::scale {
+
+// Parameter presets as JSON: {"name": "teaching", "params": {"highlight": 0.3, ...}}
+// with the CLI's option names (param_specs). Reading starts from `base` and
+// sets the parameters the file names; an unknown name, a value that is not
+// a number, or one outside its range throws std::invalid_argument naming `source`.
+std::string params_to_json(const ScaleParams& p, const std::string& preset_name = "");
+ScaleParams params_from_json(std::string_view text, const std::string& source, const ScaleParams& base = {});
+// The presets shipped in data/presets (built in): "teaching", "expert".
+std::vector<std::string> builtin_preset_names();
+ScaleParams builtin_preset(const std::string& name);  // throws std::invalid_argument for an unknown name
 
 }  // namespace st::scale

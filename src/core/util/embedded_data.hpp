@@ -7,4 +7,8 @@ namespace st::embedded {
 std::string_view hg38_chrom_sizes();  // data/genome/hg38.chrom.sizes
 std::string_view gene_counts_tsv();   // data/genome/gene_counts.tsv
 std::string_view pdb_1aoi();          // data/pdb/1AOI.pdb
+std::string_view genes_grch38_tsv();  // data/genome/genes_GRCh38.tsv
+std::string_view hg38_cytobands();    // data/genome/hg38.cytoBandIdeo.txt
+std::string_view preset_teaching();   // data/presets/teaching.json
+std::string_view preset_expert();     // data/presets/expert.json
 }  // namespace st::embedded

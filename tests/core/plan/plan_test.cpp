@@ -346,3 +346,30 @@ TEST(Plan, TheHighlightAndTheMaskFadeWithTheLevels) {
     EXPECT_LT(f.at(4.5).layers[0].links_opacity, 1.0f);
     EXPECT_EQ(f.at(4.9).layers[0].links_opacity, 0.0f);
 }
+
+TEST(Params, PresetsRoundTripAndTheShippedOnesAreValid) {
+    scale::ScaleParams p;
+    p.highlight = 0.4;
+    p.strand_fibers = 9;
+    const scale::ScaleParams q = scale::params_from_json(scale::params_to_json(p, "mine"), "mine.json");
+    for (const auto& s : scale::param_specs()) EXPECT_EQ(p.*(s.field), q.*(s.field)) << s.name;
+    for (const auto& name : scale::builtin_preset_names()) {
+        const auto b = scale::builtin_preset(name);
+        EXPECT_EQ(scale::check(b), "") << name;
+    }
+    EXPECT_EQ(scale::builtin_preset("expert").loci_colouring, 1);
+    EXPECT_NE(scale::builtin_preset("teaching").highlight, scale::ScaleParams{}.highlight);
+    // A partial preset leaves the rest at the base; bad ones name the file.
+    EXPECT_EQ(scale::params_from_json(R"({"params": {"fov": 30}})", "p").fov_deg, 30);
+    EXPECT_EQ(scale::params_from_json(R"({"params": {"fov": 30}})", "p").highlight, scale::ScaleParams{}.highlight);
+    for (const char* bad : {"not json", R"({"x": 1})", R"({"params": {"glow": 1}})", R"({"params": {"fov": "wide"}})",
+                            R"({"params": {"fov": 500}})", R"({"params": {"fade-in-begin": 0.9}})"}) {
+        try {
+            scale::params_from_json(bad, "bad.json");
+            ADD_FAILURE() << bad;
+        } catch (const std::invalid_argument& e) {
+            EXPECT_EQ(std::string(e.what()).rfind("bad.json: ", 0), 0u) << e.what();
+        }
+    }
+    EXPECT_THROW(scale::builtin_preset("nope"), std::invalid_argument);
+}

@@ -1,0 +1,170 @@
+#include "core/app/genes.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <fmt/format.h>
+#include <stdexcept>
+
+#include "core/io/text.hpp"
+#include "core/util/embedded_data.hpp"
+
+namespace st::app {
+namespace {
+
+std::string upper(std::string_view s) {
+    std::string u(s);
+    for (char& c : u) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return u;
+}
+
+// Splits a tab-separated line into at most n fields.
+std::vector<std::string_view> fields(std::string_view line, size_t n) {
+    std::vector<std::string_view> out;
+    while (out.size() + 1 < n) {
+        const size_t tab = line.find('\t');
+        if (tab == std::string_view::npos) break;
+        out.push_back(line.substr(0, tab));
+        line.remove_prefix(tab + 1);
+    }
+    out.push_back(io::trim(line));
+    return out;
+}
+
+uint32_t to_u32(std::string_view s, size_t line_no, const char* what) {
+    const auto v = io::parse_uint(s);
+    if (!v || *v > 0xFFFFFFFFu) throw std::invalid_argument(fmt::format("line {}: {} '{}' is not a position", line_no, what, s));
+    return static_cast<uint32_t>(*v);
+}
+
+}  // namespace
+
+GeneTable GeneTable::parse(std::string_view text) {
+    GeneTable t;
+    std::string_view line;
+    size_t line_no = 0;
+    while (io::next_line(text, line)) {
+        ++line_no;
+        line = io::trim(line);
+        if (line.empty() || line.front() == '#' || line.starts_with("chrom\t")) continue;
+        const auto f = fields(line, 6);
+        if (f.size() < 4) throw std::invalid_argument(fmt::format("line {}: expected chrom, start, end, symbol", line_no));
+        Gene g;
+        g.chrom = std::string(f[0]);
+        const uint32_t start1 = to_u32(f[1], line_no, "start");
+        g.start = start1 > 0 ? start1 - 1 : 0;
+        g.end = std::max(g.start + 1, to_u32(f[2], line_no, "end"));
+        g.symbol = std::string(f[3]);
+        if (f.size() > 5) g.description = std::string(f[5]);
+        g.rank = static_cast<uint32_t>(t.genes_.size());
+        t.genes_.push_back(std::move(g));
+    }
+    const auto n = static_cast<uint32_t>(t.genes_.size());
+    t.by_symbol_.resize(n);
+    t.by_position_.resize(n);
+    for (uint32_t i = 0; i < n; ++i) t.by_symbol_[i] = t.by_position_[i] = i;
+    std::vector<std::string> keys(n);
+    for (uint32_t i = 0; i < n; ++i) keys[i] = upper(t.genes_[i].symbol);
+    // Equal symbols keep table order, so the most cited one is found first.
+    std::stable_sort(t.by_symbol_.begin(), t.by_symbol_.end(), [&](uint32_t a, uint32_t b) { return keys[a] < keys[b]; });
+    std::sort(t.by_position_.begin(), t.by_position_.end(), [&](uint32_t a, uint32_t b) {
+        const Gene &x = t.genes_[a], &y = t.genes_[b];
+        return x.chrom != y.chrom ? x.chrom < y.chrom : x.start < y.start;
+    });
+    return t;
+}
+
+const GeneTable& GeneTable::builtin() {
+    static const GeneTable t = parse(embedded::genes_grch38_tsv());
+    return t;
+}
+
+const Gene* GeneTable::find(std::string_view symbol) const {
+    const std::string key = upper(io::trim(symbol));
+    auto it = std::lower_bound(by_symbol_.begin(), by_symbol_.end(), key,
+                               [&](uint32_t i, const std::string& k) { return upper(genes_[i].symbol) < k; });
+    if (it == by_symbol_.end() || upper(genes_[*it].symbol) != key) return nullptr;
+    return &genes_[*it];
+}
+
+std::vector<const Gene*> GeneTable::complete(std::string_view prefix, size_t limit) const {
+    const std::string key = upper(io::trim(prefix));
+    std::vector<const Gene*> out;
+    if (key.empty()) return out;
+    auto it = std::lower_bound(by_symbol_.begin(), by_symbol_.end(), key,
+                               [&](uint32_t i, const std::string& k) { return upper(genes_[i].symbol) < k; });
+    for (; it != by_symbol_.end() && upper(genes_[*it].symbol).starts_with(key); ++it) out.push_back(&genes_[*it]);
+    // The exact match first, then the most cited.
+    std::stable_sort(out.begin(), out.end(), [&](const Gene* a, const Gene* b) {
+        const bool ea = upper(a->symbol) == key, eb = upper(b->symbol) == key;
+        return ea != eb ? ea : a->rank < b->rank;
+    });
+    if (out.size() > limit) out.resize(limit);
+    return out;
+}
+
+std::vector<NearGene> GeneTable::nearest(std::string_view chrom, uint32_t begin, uint32_t end, size_t limit) const {
+    end = std::max(end, begin + 1);
+    auto lo = std::lower_bound(by_position_.begin(), by_position_.end(), chrom,
+                               [&](uint32_t i, std::string_view c) { return genes_[i].chrom < c; });
+    auto hi = std::upper_bound(lo, by_position_.end(), chrom,
+                               [&](std::string_view c, uint32_t i) { return c < genes_[i].chrom; });
+    std::vector<NearGene> out;
+    for (auto it = lo; it != hi; ++it) {
+        const Gene& g = genes_[*it];
+        const uint32_t d = end <= g.start ? g.start - end + 1 : begin >= g.end ? begin - g.end + 1 : 0;
+        out.push_back({&g, d});
+    }
+    const size_t k = std::min(limit, out.size());
+    std::partial_sort(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(k), out.end(), [](const NearGene& a, const NearGene& b) {
+        return a.distance_bp != b.distance_bp ? a.distance_bp < b.distance_bp : a.gene->rank < b.gene->rank;
+    });
+    out.resize(k);
+    return out;
+}
+
+Cytobands Cytobands::parse(std::string_view text) {
+    Cytobands c;
+    std::string_view line;
+    size_t line_no = 0;
+    while (io::next_line(text, line)) {
+        ++line_no;
+        line = io::trim(line);
+        if (line.empty() || line.front() == '#') continue;
+        const auto f = fields(line, 5);
+        if (f.size() < 5) throw std::invalid_argument(fmt::format("line {}: expected chrom, start, end, name, stain", line_no));
+        if (c.chroms_.empty() || c.chroms_.back().first != f[0]) c.chroms_.emplace_back(std::string(f[0]), std::vector<Cytoband>{});
+        c.chroms_.back().second.push_back(
+            {to_u32(f[1], line_no, "start"), to_u32(f[2], line_no, "end"), std::string(f[3]), std::string(f[4])});
+    }
+    return c;
+}
+
+const Cytobands& Cytobands::builtin() {
+    static const Cytobands c = parse(embedded::hg38_cytobands());
+    return c;
+}
+
+const std::vector<Cytoband>& Cytobands::of(std::string_view chrom) const {
+    static const std::vector<Cytoband> none;
+    for (const auto& [name, bands] : chroms_)
+        if (name == chrom) return bands;
+    return none;
+}
+
+std::string Cytobands::band_at(std::string_view chrom, uint32_t bp) const {
+    for (const Cytoband& b : of(chrom))
+        if (bp >= b.start && bp < b.end) return b.name;
+    return "";
+}
+
+float Cytobands::shade(std::string_view stain) {
+    if (stain.starts_with("gpos")) {
+        const auto v = io::parse_uint(stain.substr(4));
+        return v ? 1.0f - 0.85f * static_cast<float>(*v) / 100.0f : 0.3f;
+    }
+    if (stain == "acen") return 0.55f;
+    if (stain == "gvar" || stain == "stalk") return 0.7f;
+    return 0.95f;  // gneg
+}
+
+}  // namespace st::app

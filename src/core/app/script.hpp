@@ -1,0 +1,67 @@
+// `scaletrotter view --script FILE`: a replay of input, one command a line
+// ('#' starts a comment), run against the real window (scripts/README and
+// the README list the commands):
+//
+//   wheel N [fine]                  N notches (negative: out), Shift with fine
+//   move X Y | click X Y            the cursor, a left click (window pixels)
+//   drag left|right|middle X0 Y0 X1 Y1 [STEPS]
+//   key NAME                        + - pageup pagedown home 0..7 p k f1 escape
+//   type TEXT | search TEXT         into the search box (search: and Enter)
+//   open PATH                       as a file dropped on the window
+//   wait SECONDS | wait-idle        idle: loaded, still, full quality drawn
+//   screenshot PATH [WxH]           PNG of the view (WxH: re-rendered offscreen)
+//   mark                            start of the scale history for "expect scale-rising"
+//   mark-memory                     remember the resident memory now
+//   expect focus CHROM[:POS[~TOL]]  e.g. chr17:7.66Mb~0.2Mb
+//   expect level NAME | expect scale < X | expect scale > X
+//   expect scale-rising | expect scale-falling   since the last mark
+//   expect error [TEXT] | expect no-error | expect genome NAME
+//   expect memory-within PERCENT    resident memory within PERCENT of mark-memory's
+//   quit
+//
+// Parsing and the expectations are here (GL-free, tested); the viewer
+// executes the steps.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/app/input.hpp"
+
+namespace st::app {
+
+struct ScriptStep {
+    enum class Op { Wheel, Move, Click, Drag, Key, Type, Search, Open, Wait, WaitIdle, Screenshot, Mark, MarkMemory, Expect, Quit };
+    Op op = Op::Quit;
+    int line = 0;
+    double x = 0, y = 0, x1 = 0, y1 = 0;  // positions; Wheel: x = notches; Wait: x = seconds
+    int steps = 0;                        // Drag: intermediate moves
+    bool fine = false;                    // Wheel
+    Button button = Button::Left;         // Drag
+    KeyEvent key;                         // Key
+    std::string text;                     // Type, Search, Open, Screenshot (path), Expect (what)
+    std::vector<std::string> args;        // Expect: the rest of the line
+    int width = 0, height = 0;            // Screenshot: offscreen size (0: the window's)
+};
+
+// Throws std::invalid_argument("NAME line N: ...") on an unknown command or bad argument.
+std::vector<ScriptStep> parse_script(std::string_view text, const std::string& name);
+
+// What an expectation is checked against.
+struct ViewState {
+    double scale = 0;                 // representation scale
+    std::string level;                // Table 1's name of floor(scale)
+    std::string focus_chromosome;     // "chr17"
+    int64_t focus_bp = -1;
+    std::string genome;               // what is loaded ("built-in human", a file name)
+    std::string error;                // the last error shown, "" if none
+    std::vector<double> scale_history;  // per drawn frame since the last mark
+    double rss_mb = 0, rss_marked_mb = 0;  // resident memory now and at mark-memory (0: not marked)
+};
+
+// "" when the expectation holds, else what was expected and what was found.
+std::string check(const ScriptStep& expect, const ViewState& state);
+
+}  // namespace st::app

@@ -1,0 +1,434 @@
+// The viewer's logic without a window: the gene table and cytobands, the
+// search box, the camera controller (zoom, orbit, pan, click, flights),
+// input to actions, the hover text, the script parser and expectations.
+#include <cmath>
+#include <gtest/gtest.h>
+
+#include "core/app/describe.hpp"
+#include "core/app/genes.hpp"
+#include "core/app/input.hpp"
+#include "core/app/navigator.hpp"
+#include "core/app/script.hpp"
+#include "core/app/search.hpp"
+#include "core/synth/generator.hpp"
+
+using namespace st;
+using app::Navigator;
+
+namespace {
+
+const Genome& mini() {
+    static const Genome g = [] {
+        synth::GeneratorOptions o;
+        synth::apply_preset("mini", o);
+        return synth::generate(o);
+    }();
+    return g;
+}
+
+// chr17 at its real length, down to fibers: where TP53 is.
+const Genome& chr17() {
+    static const Genome g = [] {
+        synth::GeneratorOptions o;
+        o.only = {"chr17"};
+        o.finest = LevelId::Fiber;
+        return synth::generate(o);
+    }();
+    return g;
+}
+
+plan::Focus focus_on(const Genome& g, const std::string& text) {
+    return plan::resolve_focus(g, plan::parse_focus(text), {});
+}
+
+plan::Vec3d dir_of(const plan::Camera& c) {
+    const double dx = c.eye.x - c.target.x, dy = c.eye.y - c.target.y, dz = c.eye.z - c.target.z;
+    const double l = std::sqrt(dx * dx + dy * dy + dz * dz);
+    return {dx / l, dy / l, dz / l};
+}
+double angle_between(plan::Vec3d a, plan::Vec3d b) {
+    return std::acos(std::clamp(a.x * b.x + a.y * b.y + a.z * b.z, -1.0, 1.0));
+}
+double dist(plan::Vec3d a, plan::Vec3d b) { return std::hypot(a.x - b.x, a.y - b.y, a.z - b.z); }
+
+// Runs the navigator for `seconds` at 60 frames per second; the scale of each frame.
+std::vector<double> run(Navigator& nav, double seconds) {
+    std::vector<double> s;
+    for (int i = 0; i < static_cast<int>(seconds * 60); ++i) {
+        nav.update(1.0 / 60);
+        s.push_back(nav.scale());
+    }
+    return s;
+}
+
+}  // namespace
+
+TEST(Genes, TheBuiltInTableFindsCompletesAndLocates) {
+    const auto& t = app::GeneTable::builtin();
+    EXPECT_GT(t.size(), 30000u);
+    const app::Gene* tp53 = t.find("tp53");
+    ASSERT_NE(tp53, nullptr);
+    EXPECT_EQ(tp53->chrom, "chr17");
+    EXPECT_EQ(tp53->start, 7661778u);  // 1-based 7,661,779 in the table
+    EXPECT_EQ(tp53->description, "tumor protein p53");
+    const auto c = t.complete("TP5", 5);
+    ASSERT_FALSE(c.empty());
+    EXPECT_EQ(c.front()->symbol, "TP53");  // the exact match first
+    for (const auto* g : c) EXPECT_EQ(g->symbol.substr(0, 3), "TP5");
+    EXPECT_TRUE(t.complete("", 5).empty());
+    EXPECT_EQ(t.find("NOSUCHGENE"), nullptr);
+    const auto near = t.nearest("chr17", 7670000, 7670001, 3);
+    ASSERT_EQ(near.size(), 3u);
+    EXPECT_EQ(near[0].gene->symbol, "TP53");
+    EXPECT_EQ(near[0].distance_bp, 0u);
+    EXPECT_LE(near[1].distance_bp, near[2].distance_bp);
+    const auto egfr = t.find("EGFR");
+    ASSERT_NE(egfr, nullptr);
+    EXPECT_EQ(egfr->chrom, "chr7");
+}
+
+TEST(Genes, MalformedRowsNameTheirLine) {
+    EXPECT_EQ(app::GeneTable::parse("# c\nchrom\tstart\tend\tsymbol\nchr1\t10\t20\tA\tid\tdesc\n").size(), 1u);
+    try {
+        app::GeneTable::parse("chr1\t10\t20\tA\nchr1\tten\t20\tB\n");
+        FAIL();
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos) << e.what();
+    }
+}
+
+TEST(Cytobands, BandsOfTheBuiltInIdeogram) {
+    const auto& c = app::Cytobands::builtin();
+    const auto& b1 = c.of("chr1");
+    ASSERT_GT(b1.size(), 50u);
+    EXPECT_EQ(b1.front().name, "p36.33");
+    EXPECT_EQ(b1.front().start, 0u);
+    for (size_t i = 1; i < b1.size(); ++i) EXPECT_EQ(b1[i].start, b1[i - 1].end);
+    EXPECT_EQ(c.band_at("chr17", 7661778), "p13.1");
+    EXPECT_TRUE(c.of("chrQ").empty());
+    EXPECT_GT(app::Cytobands::shade("gneg"), app::Cytobands::shade("gpos50"));
+    EXPECT_GT(app::Cytobands::shade("gpos50"), app::Cytobands::shade("gpos100"));
+}
+
+TEST(Search, PositionsAndGenes) {
+    const Genome& g = mini();
+    const auto& genes = app::GeneTable::builtin();
+    auto a = app::search("chr7", g, genes);
+    EXPECT_EQ(a.spec.chromosome, "chr7");
+    EXPECT_EQ(a.spec.bp, -1);
+    a = app::search("chr7#1:100,000", g, genes);
+    EXPECT_EQ(a.spec.copy_index, 1);
+    EXPECT_EQ(a.spec.bp, 100000);
+    EXPECT_EQ(app::search("7:1,000-3,000", g, genes).spec.bp, 2000);
+    EXPECT_EQ(app::search("chr7:0.1Mb", g, genes).spec.bp, 100000);
+    EXPECT_THROW(app::search("chrZ:1", g, genes), std::invalid_argument);
+    EXPECT_THROW(app::search("chr7:900Mb", g, genes), std::invalid_argument);  // past its end
+    EXPECT_THROW(app::search("chr7#5", g, genes), std::invalid_argument);      // two copies only
+    EXPECT_THROW(app::search("", g, genes), std::invalid_argument);
+    try {
+        app::search("TP5", g, genes);
+        FAIL();
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("did you mean TP53"), std::string::npos) << e.what();
+    }
+    const Genome& c17 = chr17();
+    const auto tp53 = app::search("tp53", c17, genes);
+    EXPECT_EQ(tp53.spec.chromosome, "chr17");
+    EXPECT_EQ(tp53.spec.bp, 7661778);
+    EXPECT_NE(tp53.label.find("tumor protein p53"), std::string::npos);
+    EXPECT_THROW(app::search("EGFR", c17, genes), std::invalid_argument);  // chr7 is not in this genome
+    Genome hg19 = c17;
+    hg19.assembly = "hg19";
+    try {
+        app::search("TP53", hg19, genes);
+        FAIL();
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("GRCh38"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(app::parse_bp("55.2Mb"), 55200000);
+    EXPECT_EQ(app::parse_bp("120kb"), 120000);
+    EXPECT_EQ(app::parse_bp("1,234"), 1234);
+    EXPECT_THROW(app::parse_bp("abc"), std::invalid_argument);
+    EXPECT_EQ(app::with_commas(55000000), "55,000,000");
+}
+
+TEST(Navigator, AWheelNotchIsAConstantStepInScaleEasedWithoutJumps) {
+    const Genome& g = mini();
+    Navigator nav(g, focus_on(g, "chr7"), 0);
+    for (int i = 0; i < 10; ++i) nav.zoom(1, false);
+    const auto s = run(nav, 2);
+    EXPECT_NEAR(s.back(), 1.0, 1e-6);  // 10 notches of 0.1
+    for (size_t i = 1; i < s.size(); ++i) {
+        EXPECT_GE(s[i], s[i - 1]);
+        EXPECT_LT(s[i] - s[i - 1], 0.15) << "frame " << i;  // eased: no frame jumps a level
+    }
+    EXPECT_FALSE(nav.animating());
+    nav.zoom(1, true);  // Shift: a fifth
+    run(nav, 1);
+    EXPECT_NEAR(nav.scale(), 1.02, 1e-6);
+    for (int i = 0; i < 200; ++i) nav.zoom(1, false);
+    run(nav, 2);
+    EXPECT_DOUBLE_EQ(nav.scale(), 7.0);  // clamped at the atoms
+    // The distance covered per notch is proportional to the view size.
+    const plan::GenomeFrame gf = plan::genome_frame(g);
+    const double d0 = scale::distance_for_scale(4.0, 40, 2 * gf.radius_nm), d1 = scale::distance_for_scale(4.1, 40, 2 * gf.radius_nm);
+    const double e0 = scale::distance_for_scale(4.5, 40, 2 * gf.radius_nm), e1 = scale::distance_for_scale(4.6, 40, 2 * gf.radius_nm);
+    EXPECT_GT((d0 - d1) / d0, 0);
+    EXPECT_NEAR((d0 - d1) / d0, (e0 - e1) / e0, 0.05);
+}
+
+TEST(Navigator, LevelKeysAndHomeFlyAlongTheScaleSmoothly) {
+    const Genome& g = mini();
+    Navigator nav(g, focus_on(g, "chr7"), 0);
+    nav.go_to_scale(7);
+    const auto s = run(nav, 2.5);
+    EXPECT_DOUBLE_EQ(s.back(), 7.0);
+    double largest = 0;
+    for (size_t i = 1; i < s.size(); ++i) {
+        EXPECT_GE(s[i], s[i - 1] - 1e-12);
+        largest = std::max(largest, s[i] - s[i - 1]);
+    }
+    EXPECT_LT(largest, 0.1);  // 7 levels in 2 s, eased: at most ~0.09 a frame at 60 fps
+    nav.orbit(100, 40);
+    nav.home();
+    run(nav, 2.5);
+    EXPECT_DOUBLE_EQ(nav.scale(), 0.0);
+    EXPECT_DOUBLE_EQ(nav.azimuth_deg(), 0.0);
+    EXPECT_DOUBLE_EQ(nav.elevation_deg(), 0.0);
+}
+
+TEST(Navigator, OrbitTurnsAroundTheFocusAtTheSameDistance) {
+    const Genome& g = mini();
+    Navigator nav(g, focus_on(g, "chr7"), 2.5);
+    const auto a = nav.plan(g, {}).camera;
+    nav.orbit(200, 0);  // 60 degrees
+    const auto b = nav.plan(g, {}).camera;
+    EXPECT_NEAR(dist(a.target, b.target), 0, 1e-6);
+    EXPECT_NEAR(dist(b.eye, b.target), dist(a.eye, a.target), 1e-6 * dist(a.eye, a.target));
+    // 200 px at 0.3 degrees each: 60 degrees about the vertical (the heading).
+    const auto heading = [](plan::Vec3d d) { return std::atan2(d.x, d.z) * 180 / M_PI; };
+    EXPECT_NEAR(std::abs(std::remainder(heading(dir_of(a)) - heading(dir_of(b)), 360.0)), 60, 0.5);
+    EXPECT_GT(angle_between(dir_of(a), dir_of(b)), 0.01);
+    nav.orbit(0, 10000);
+    EXPECT_DOUBLE_EQ(nav.elevation_deg(), 70.0);  // short of the pole
+}
+
+TEST(Navigator, PanMovesTheViewThenTheFocusFollowsAndTheViewStays) {
+    const Genome& g = mini();
+    const scale::ScaleParams p;
+    Navigator nav(g, focus_on(g, "chr7"), 2.5);
+    const auto a = nav.plan(g, p).camera;
+    const double view_h = 2 * a.distance_nm * std::tan(a.fov_deg * M_PI / 360);
+    nav.pan(-200, 0, 400);  // half the view height to the left: the camera moves right
+    const auto b = nav.plan(g, p).camera;
+    EXPECT_NEAR(dist(a.target, b.target), view_h / 2, 1e-6 * view_h);
+    EXPECT_NEAR(angle_between(dir_of(a), dir_of(b)), 0, 1e-9);
+    const uint32_t before = nav.focus().element;
+    nav.end_pan(g, p);
+    EXPECT_NE(nav.focus().element, before);  // the fiber nearest the new centre
+    // The picture does not jump when the focus changes, and the view keeps its direction.
+    const auto c = nav.plan(g, p).camera;
+    EXPECT_NEAR(dist(c.eye, b.eye), 0, 1e-6 * view_h);
+    run(nav, 1.0);
+    const auto d = nav.plan(g, p).camera;
+    EXPECT_LT(angle_between(dir_of(b), dir_of(d)), 1e-3);
+    const plan::Vec3d fp = nav.focus().point;
+    EXPECT_LT(dist(d.target, fp), 0.05 * dist(a.target, fp) + 1);
+}
+
+TEST(Navigator, ClickFocusesTheElementOfTheLevelAndTheCameraFliesThere) {
+    const Genome& g = mini();
+    const scale::ScaleParams p;
+    Navigator nav(g, focus_on(g, "chr7"), 1.0);
+    frame::PickResult hit;
+    hit.what = frame::PickResult::What::Element;
+    hit.level = LevelId::Locus;
+    hit.element = descendants(g, LevelId::Chromosome, 4, LevelId::Locus).begin + 2;
+    hit.chromosome = 4;
+    const auto t = nav.click_target(g, hit);
+    ASSERT_TRUE(t);
+    EXPECT_EQ(t->level, LevelId::Chromosome);  // at the chromosome level: the copy
+    EXPECT_EQ(t->element, 4u);
+    const auto before = nav.plan(g, p).camera;
+    ASSERT_TRUE(nav.click(g, hit, p));
+    EXPECT_EQ(nav.focus().chromosome, 4u);
+    const auto start = nav.plan(g, p).camera;  // the flight starts where the camera was
+    EXPECT_NEAR(dist(start.eye, before.eye), 0, 1e-6 * before.distance_nm);
+    double largest_step = 0;
+    plan::Vec3d prev = start.eye;
+    for (int i = 0; i < 60; ++i) {
+        nav.update(1.0 / 60);
+        const auto c = nav.plan(g, p).camera;
+        largest_step = std::max(largest_step, dist(c.eye, prev));
+        prev = c.eye;
+    }
+    EXPECT_FALSE(nav.animating());  // under a second
+    Navigator fresh(g, nav.focus(), 1.0);
+    const auto end = nav.plan(g, p).camera, want = fresh.plan(g, p).camera;
+    EXPECT_NEAR(dist(end.eye, want.eye), 0, 1e-6 * want.distance_nm);
+    EXPECT_LT(largest_step, 0.1 * dist(before.eye, want.eye) + 1e-9);  // eased, many small steps
+
+    // From the chromosome with detail on: a fiber; from the nucleosomes on: a nucleosome.
+    Navigator fib(g, focus_on(g, "chr7"), 2.5);
+    hit.level = LevelId::Nucleosome;
+    hit.chromosome = 9;
+    hit.element = descendants(g, LevelId::Chromosome, 9, LevelId::Nucleosome).begin + 777;
+    auto tf = fib.click_target(g, hit);
+    ASSERT_TRUE(tf);
+    EXPECT_EQ(tf->level, LevelId::Fiber);
+    EXPECT_EQ(tf->element, ancestor(g, LevelId::Nucleosome, hit.element, LevelId::Fiber));
+    fib.click(g, hit, p);
+    EXPECT_EQ(fib.focus().element, tf->element);
+    Navigator nuc(g, focus_on(g, "chr7"), 4.5);
+    hit.what = frame::PickResult::What::Nucleotide;
+    hit.bp = genomic_range(g, LevelId::Nucleosome, hit.element).begin + 5;
+    auto tn = nuc.click_target(g, hit);
+    ASSERT_TRUE(tn);
+    EXPECT_EQ(tn->level, LevelId::Nucleosome);
+    nuc.click(g, hit, p);
+    ASSERT_TRUE(nuc.focus().nucleosome);
+    EXPECT_EQ(*nuc.focus().nucleosome, hit.element);
+    EXPECT_FALSE(nuc.click(g, frame::PickResult{}, p));  // a miss changes nothing
+}
+
+TEST(Navigator, TheNextFocusUnderTheCursorIsHighlightedInEveryLayerThatDrawsIt) {
+    const Genome& g = mini();
+    Navigator nav(g, focus_on(g, "chr7"), 1.5);
+    plan::RenderPlan rp = nav.plan(g, {});
+    app::ClickTarget t{LevelId::Chromosome, 3, 3, -1};
+    Navigator::highlight(rp, g, t, 0.3f);
+    ASSERT_FALSE(rp.layers.empty());
+    for (const auto& l : rp.layers) {
+        ASSERT_EQ(l.highlight.size(), 1u);
+        const Range want = descendants(g, LevelId::Chromosome, 3, l.instances);
+        EXPECT_EQ(l.highlight[0].begin, want.begin);
+        EXPECT_EQ(l.highlight[0].end, want.end);
+        EXPECT_FLOAT_EQ(l.highlight_amount, 0.3f);
+    }
+}
+
+TEST(Input, PressAndReleaseIsAClickADragOrbitsOrPans) {
+    const Genome& g = mini();
+    const scale::ScaleParams p;
+    Navigator nav(g, focus_on(g, "chr7"), 2.5);
+    nav.plan(g, p);
+    app::InputMapper in(nav);
+    in.move(100, 100, 400);
+    in.press(app::Button::Left, 100, 100);
+    in.move(102, 101, 400);  // within the slop
+    auto a = in.release(app::Button::Left, 102, 101, g, p);
+    ASSERT_TRUE(a);
+    EXPECT_EQ(a->kind, app::AppAction::Kind::Click);
+    EXPECT_DOUBLE_EQ(a->x, 102);
+    in.press(app::Button::Left, 100, 100);
+    for (int i = 1; i <= 10; ++i) in.move(100 + 10 * i, 100, 400);
+    EXPECT_TRUE(in.dragging());
+    EXPECT_FALSE(in.release(app::Button::Left, 200, 100, g, p));
+    EXPECT_NEAR(nav.azimuth_deg(), -30, 1e-9);  // 100 px at 0.3 degrees each
+    const uint32_t before = nav.focus().element;
+    in.press(app::Button::Right, 200, 200);
+    for (int i = 1; i <= 10; ++i) in.move(200 + 15 * i, 200, 400);
+    in.release(app::Button::Right, 350, 200, g, p);
+    EXPECT_NE(nav.focus().element, before);
+    in.key({app::Key::Digit, 5});
+    run(nav, 2);
+    EXPECT_DOUBLE_EQ(nav.scale(), 5.0);
+    in.wheel(-3, false);
+    run(nav, 1);
+    EXPECT_NEAR(nav.scale(), 4.7, 1e-6);
+    EXPECT_EQ(in.key({app::Key::Screenshot})->kind, app::AppAction::Kind::Screenshot);
+    EXPECT_EQ(app::key_from_name("PageUp")->key, app::Key::PageUp);
+    EXPECT_EQ(app::key_from_name("7")->digit, 7);
+    EXPECT_FALSE(app::key_from_name("ctrl-q"));
+}
+
+TEST(Describe, WhatIsUnderTheCursorInWords) {
+    const Genome& g = mini();
+    const auto& genes = app::GeneTable::builtin();
+    frame::PickResult hit;
+    hit.what = frame::PickResult::What::Element;
+    hit.level = LevelId::Fiber;
+    hit.chromosome = *find_chromosome(g, "chr7", 0);
+    hit.element = descendants(g, LevelId::Chromosome, hit.chromosome, LevelId::Fiber).begin + 3;
+    const auto d = app::describe(g, hit, &genes);
+    EXPECT_EQ(d.title, "chr7 (maternal)");
+    ASSERT_GE(d.lines.size(), 2u);
+    EXPECT_EQ(d.lines[0].rfind("fiber ", 0), 0u) << d.lines[0];
+    EXPECT_NE(d.lines[0].find("chr7:"), std::string::npos);
+    EXPECT_EQ(d.lines.back().rfind("nearest genes: ", 0), 0u);
+    hit.what = frame::PickResult::What::Atom;
+    hit.level = LevelId::Nucleosome;
+    hit.element = descendants(g, LevelId::Chromosome, hit.chromosome, LevelId::Nucleosome).begin;
+    hit.histone = true;
+    hit.histone_chain = 2;
+    hit.atomic_number = 6;
+    const auto h = app::describe(g, hit, nullptr);
+    EXPECT_NE(h.lines[0].find("C atom (carbon) of histone H2A (chain C)"), std::string::npos) << h.lines[0];
+    EXPECT_EQ(app::range_label("chr7", {999, 2000}), "chr7:1,000-2,000");
+    EXPECT_EQ(app::distance_label(12000), "12 kb");
+    EXPECT_EQ(app::distance_label(3400000), "3.4 Mb");
+    EXPECT_TRUE(app::describe(g, frame::PickResult{}, &genes).title.empty());
+}
+
+TEST(Script, EveryCommandParsesAndErrorsNameTheLine) {
+    const auto s = app::parse_script("# a replay\nwheel 3\nwheel -1 fine\nmove 10 20\nclick 640 360\ndrag right 1 2 3 4 5\nkey home\n"
+                                     "search TP53\ntype chr7:55,000,000\nopen /tmp/bad file.gss\nwait 0.5\nwait-idle\nscreenshot a.png 320x180\n"
+                                     "mark\nexpect focus chr17:7.66Mb~0.2Mb\nexpect level atoms\nexpect scale > 6.9\nexpect scale-rising\n"
+                                     "expect error\nexpect no-error\nquit\n",
+                                     "s.txt");
+    ASSERT_EQ(s.size(), 20u);
+    EXPECT_EQ(s[0].op, app::ScriptStep::Op::Wheel);
+    EXPECT_DOUBLE_EQ(s[0].x, 3);
+    EXPECT_TRUE(s[1].fine);
+    EXPECT_EQ(s[4].button, app::Button::Right);
+    EXPECT_EQ(s[4].steps, 5);
+    EXPECT_EQ(s[5].key.key, app::Key::Home);
+    EXPECT_EQ(s[8].text, "/tmp/bad file.gss");
+    EXPECT_EQ(s[11].width, 320);
+    EXPECT_EQ(s[13].line, 15);
+    for (const char* bad : {"fly 3", "wheel", "drag up 1 2 3 4", "key ctrl", "expect level tiny", "expect scale = 3", "screenshot a.png 3x3",
+                            "expect banana"}) {
+        try {
+            app::parse_script(std::string("wait 1\n") + bad + "\n", "s.txt");
+            ADD_FAILURE() << bad;
+        } catch (const std::invalid_argument& e) {
+            EXPECT_NE(std::string(e.what()).find("s.txt line 2"), std::string::npos) << e.what();
+        }
+    }
+}
+
+TEST(Script, ExpectationsSayWhatTheyFound) {
+    const auto s = app::parse_script("expect focus chr17:7.66Mb~0.2Mb\nexpect focus chr17\nexpect level fibers\nexpect scale < 0.1\n"
+                                     "expect scale-rising\nexpect error bad\n",
+                                     "s");
+    app::ViewState v;
+    v.focus_chromosome = "chr17";
+    v.focus_bp = 7661778;
+    v.level = "fibers";
+    v.scale = 3.2;
+    v.scale_history = {0, 0.5, 0.5, 2};
+    v.error = "a bad file";
+    EXPECT_EQ(app::check(s[0], v), "");
+    EXPECT_EQ(app::check(s[1], v), "");
+    EXPECT_EQ(app::check(s[2], v), "");
+    EXPECT_NE(app::check(s[3], v).find("found 3.2"), std::string::npos);
+    EXPECT_EQ(app::check(s[4], v), "");
+    EXPECT_EQ(app::check(s[5], v), "");
+    v.focus_bp = 9000000;
+    EXPECT_NE(app::check(s[0], v), "");
+    v.focus_chromosome = "chr7";
+    EXPECT_NE(app::check(s[1], v).find("found chr7"), std::string::npos);
+    v.scale_history = {0, 0.5, 0.4, 2};
+    EXPECT_NE(app::check(s[4], v).find("frame 2"), std::string::npos);
+    v.error.clear();
+    EXPECT_NE(app::check(s[5], v), "");
+    const auto m = app::parse_script("mark-memory\nexpect memory-within 5%\n", "m");
+    EXPECT_EQ(m[0].op, app::ScriptStep::Op::MarkMemory);
+    v.rss_marked_mb = 100;
+    v.rss_mb = 104;
+    EXPECT_EQ(app::check(m[1], v), "");
+    v.rss_mb = 106;
+    EXPECT_NE(app::check(m[1], v).find("+6.0%"), std::string::npos) << app::check(m[1], v);
+    v.rss_marked_mb = 0;
+    EXPECT_NE(app::check(m[1], v).find("mark-memory"), std::string::npos);
+}
