@@ -167,6 +167,17 @@ void Renderer::read_image(Image& img) {
     }
 }
 
+void Renderer::present(int width_px, int height_px, unsigned framebuffer) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, impl_->targets->frame_fbo());
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+    const bool same = width_px == width() && height_px == height();
+    glBlitFramebuffer(0, 0, width(), height(), 0, 0, width_px, height_px, GL_COLOR_BUFFER_BIT, same ? GL_NEAREST : GL_LINEAR);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    check_gl("present");
+}
+
 frame::PixelIds Renderer::pixel_ids(int x, int y) {
     Impl& m = *impl_;
     frame::PixelIds ids;

@@ -53,6 +53,10 @@ public:
     // The same into `out`, reusing its memory (a tour or a viewer reads every
     // frame: fresh 4 MB buffers each time cost this VM a page fault per 4 KB).
     void read_image(Image& out);
+    // Copies the last frame into `framebuffer` (0: the window's), scaled to
+    // width x height pixels (a frame drawn at lower resolution while the
+    // camera moves is stretched, linearly filtered).
+    void present(int width_px, int height_px, unsigned framebuffer = 0);
     // The ids each layer of the last frame wrote at a pixel (top row first),
     // for frame::resolve_pick.
     frame::PixelIds pixel_ids(int x, int y);

@@ -54,7 +54,8 @@ TemplatePass::Shading::Shading(GlApi api, const char* fragment)
       radius_scale(prog.uniform("u_radius_scale")), base_colours(prog.uniform("u_base_colours")),
       element_colours(prog.uniform("u_element_colours")), histone_colours(prog.uniform("u_histone_colours")),
       histone_alpha(prog.uniform("u_histone_alpha")), parent_nucleotides(prog.uniform("u_parent_nucleotides")),
-      points(prog.uniform("u_points")), point_limit(prog.uniform("u_point_limit")), viewport(prog.uniform("u_viewport")) {}
+      points(prog.uniform("u_points")), point_limit(prog.uniform("u_point_limit")), viewport(prog.uniform("u_viewport")),
+      highlight(prog.uniform("u_highlight")), highlight_amount(prog.uniform("u_highlight_amount")) {}
 
 TemplatePass::TemplatePass(GlApi api) : quads_(api, "sphere.frag"), sprites_(api, "sprite.frag"), api_(api) {
     glGenVertexArrays(1, &vao_);
@@ -109,6 +110,8 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
             glUniform2f(sh.viewport, static_cast<float>(v.width), static_cast<float>(v.height));
             glUniform1i(sh.points, points ? 1 : 0);
             glUniform1f(sh.point_limit, limit);
+            glUniform2ui(sh.highlight, l.highlight.begin, l.highlight.end);
+            glUniform1f(sh.highlight_amount, l.highlight_amount);
         };
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, table);
