@@ -66,3 +66,13 @@ if(ST_RENDER)
   set_tests_properties(gl.cli_render PROPERTIES LABELS gl TIMEOUT 600)
 endif()
 
+# The viewer in a real window under Xvfb: scripted replays (label gl).
+add_executable(st_image_diff tools/image_diff.cpp)
+target_link_libraries(st_image_diff PRIVATE st_io_files st_warnings_base)
+if(TARGET st_viewer)
+  add_test(NAME gl.viewer_scripted
+    COMMAND ${CMAKE_COMMAND} -E env ST_BIN=$<TARGET_FILE:scaletrotter> ST_IMAGE_DIFF=$<TARGET_FILE:st_image_diff>
+            ST_GOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden ST_GOLDEN_OUT=${CMAKE_BINARY_DIR}/golden-out
+            bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_test.sh)
+  set_tests_properties(gl.viewer_scripted PROPERTIES LABELS gl TIMEOUT 900)
+endif()

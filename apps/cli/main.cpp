@@ -7,6 +7,9 @@
 #include "commands.hpp"
 #include "render_commands.hpp"
 #include "core/io/error.hpp"
+#ifdef ST_HAVE_VIEWER
+#include "viewer.hpp"
+#endif
 
 int main(int argc, char** argv) {
     auto log = spdlog::stderr_color_mt("scaletrotter");
@@ -23,6 +26,9 @@ int main(int argc, char** argv) {
     st::cli::add_frame(app, action);
     st::cli::add_render(app, action);
     st::cli::add_tour(app, action);
+#ifdef ST_HAVE_VIEWER
+    st::viewer::add_view(app, action);
+#endif
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

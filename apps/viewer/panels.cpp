@@ -1,0 +1,370 @@
+// The viewer's ImGui panels: journey (level, scale, offset), focus (search
+// with completion, the chromosome copies, the ideogram), parameters (made
+// from the one parameter table, with resets and presets), display, the
+// menu, the hover tooltip, the frame-time overlay, loading and help.
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "core/app/search.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/files.hpp"
+#include "core/scale/semantic.hpp"
+#include "viewer_impl.hpp"
+
+namespace st::viewer {
+namespace {
+
+constexpr float kPanelWidth = 330;
+constexpr size_t kCompletions = 8;
+const ImVec4 kErrorColour{0.75f, 0.1f, 0.1f, 1};
+
+ImU32 rgb(const frame::Rgb& c) { return ImGui::ColorConvertFloat4ToU32({c.r, c.g, c.b, 1}); }
+
+}  // namespace
+
+void Viewer::draw_panels() {
+    draw_menu();
+    if (!genome_) {
+        draw_loading();
+        draw_help();
+        return;
+    }
+    if (show_panels_) {
+        const float top = ImGui::GetFrameHeight();
+        ImGui::SetNextWindowPos({8, top + 8}, ImGuiCond_FirstUseEver);
+        ImGui::SetNextWindowSize({kPanelWidth, 0}, ImGuiCond_FirstUseEver);
+        ImGui::SetNextWindowCollapsed(scripted_, ImGuiCond_FirstUseEver);  // scripts click into the picture
+        if (ImGui::Begin("ScaleTrotter")) {
+            if (ImGui::CollapsingHeader("Journey", ImGuiTreeNodeFlags_DefaultOpen)) panel_journey();
+            if (ImGui::CollapsingHeader("Focus", ImGuiTreeNodeFlags_DefaultOpen)) panel_focus();
+            if (ImGui::CollapsingHeader("Parameters")) panel_parameters();
+            if (ImGui::CollapsingHeader("Display")) panel_display();
+        }
+        ImGui::End();
+    }
+    if (loader_.busy()) draw_loading();
+    draw_tooltip();
+    draw_overlay();
+    draw_help();
+}
+
+void Viewer::draw_menu() {
+    if (!ImGui::BeginMainMenuBar()) return;
+    if (ImGui::BeginMenu("File")) {
+        ImGui::TextUnformatted("Open a genome (.stg, .gss, .3dg) - or drop it on the window");
+        ImGui::SetNextItemWidth(320);
+        const bool enter = ImGui::InputText("##open", &open_path_, ImGuiInputTextFlags_EnterReturnsTrue);
+        ImGui::SameLine();
+        if ((ImGui::Button("Open") || enter) && !open_path_.empty()) open_file(open_path_);
+        ImGui::Separator();
+        if (ImGui::MenuItem("Screenshot", "P")) handle({app::AppAction::Kind::Screenshot});
+        ImGui::SetNextItemWidth(200);
+        ImGui::InputText("file (empty: timestamped)", &shot_path_);
+        ImGui::SetNextItemWidth(90);
+        ImGui::InputInt("width", &shot_w_, 0);
+        ImGui::SetNextItemWidth(90);
+        ImGui::InputInt("height", &shot_h_, 0);
+        shot_w_ = std::clamp(shot_w_, 16, 8192);
+        shot_h_ = std::clamp(shot_h_, 16, 8192);
+        if (ImGui::MenuItem("Screenshot at this size"))
+            status_ = screenshot(shot_path_.empty() ? "scaletrotter-shot.png" : shot_path_, shot_w_, shot_h_);
+        ImGui::Separator();
+        if (ImGui::MenuItem("Add camera keyframe", "K")) add_keyframe();
+        ImGui::SetNextItemWidth(200);
+        ImGui::InputText("path file", &keyframe_path_);
+        if (ImGui::MenuItem("Save keyframes", nullptr, false, !keyframes_.empty())) {
+            nlohmann::ordered_json j;
+            j["keyframes"] = nlohmann::ordered_json::array();
+            for (const auto& k : keyframes_)
+                j["keyframes"].push_back({{"scale", k.scale}, {"offset", k.offset}, {"azimuth", k.azimuth_deg}, {"elevation", k.elevation_deg},
+                                          {"focus", fmt::format("{}#{}:{}", k.focus.chromosome, k.focus.copy_index, std::max<int64_t>(0, k.focus.bp))}});
+            try {
+                io::AtomicFile f(keyframe_path_);
+                const std::string text = j.dump(2) + "\n";
+                f.write(text.data(), text.size());
+                f.commit();
+                status_ = fmt::format("wrote {} keyframes to {}", keyframes_.size(), keyframe_path_);
+            } catch (const std::exception& e) {
+                set_error(e.what());
+            }
+        }
+        if (ImGui::MenuItem("Clear keyframes", nullptr, false, !keyframes_.empty())) keyframes_.clear();
+        ImGui::Separator();
+        if (ImGui::MenuItem("Quit", "Esc")) quit_ = true;
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("View")) {
+        ImGui::MenuItem("Panels", nullptr, &show_panels_);
+        ImGui::MenuItem("Frame time", nullptr, &show_overlay_);
+        if (ImGui::MenuItem("Home: the whole nucleus", "Home") && nav_) nav_->home();
+        ImGui::EndMenu();
+    }
+    if (ImGui::MenuItem("Help (F1)")) show_help_ = !show_help_;
+    if (!error_.empty()) {
+        ImGui::TextColored(kErrorColour, "%s", error_.c_str());
+        if (ImGui::SmallButton("x")) error_.clear();
+    } else if (!status_.empty()) {
+        ImGui::TextDisabled("%s", status_.c_str());
+    }
+    ImGui::EndMainMenuBar();
+}
+
+void Viewer::panel_journey() {
+    const double s = std::clamp(nav_->scale() + nav_->offset(), 0.0, 7.0);
+    const auto level = static_cast<scale::Semantic>(std::min(static_cast<int>(s), scale::kSemanticCount - 1));
+    ImGui::Text("%s", std::string(scale::info(level).name).c_str());
+    if (s - std::floor(s) > 1e-3 && level != scale::Semantic::Atoms)
+        ImGui::SameLine(), ImGui::TextDisabled("-> %s", std::string(scale::info(static_cast<scale::Semantic>(static_cast<int>(level) + 1)).name).c_str());
+    float v = static_cast<float>(nav_->scale());
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::SliderFloat("##scale", &v, 0, 7, "scale %.2f")) {
+        nav_->set_scale(v);
+        dirty_ = true;
+    }
+    slider_active_ = ImGui::IsItemActive();
+    if (slider_active_) last_input_ = Clock::now();
+    // The level names as ticks: a click flies there.
+    for (int k = 0; k < scale::kSemanticCount; ++k) {
+        if (k) ImGui::SameLine(0, 2);
+        const bool here = static_cast<int>(level) == k;
+        if (here) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+        if (ImGui::SmallButton(fmt::format("{}##lvl", k).c_str())) nav_->go_to_scale(k);
+        if (here) ImGui::PopStyleColor();
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(scale::info(static_cast<scale::Semantic>(k)).name).c_str());
+    }
+    float off = static_cast<float>(nav_->offset());
+    ImGui::SetNextItemWidth(-60);
+    if (ImGui::SliderFloat("offset", &off, -3, 3, "%.2f")) {
+        nav_->set_offset(off);
+        dirty_ = true;
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("scale offset: the representation of another level at the same size on screen");
+    if (ImGui::Button("Home")) nav_->home();
+    ImGui::SameLine();
+    ImGui::TextDisabled("orbit %.0f / %.0f deg", nav_->azimuth_deg(), nav_->elevation_deg());
+}
+
+void Viewer::panel_focus() {
+    const auto spec = nav_->focus_spec(*genome_);
+    const plan::Focus& f = nav_->focus();
+    const std::string where = app::copy_label(*genome_, f.chromosome) + "  " +
+                              app::range_label(spec.chromosome, {static_cast<uint32_t>(std::max<int64_t>(spec.bp, 0)),
+                                                                 static_cast<uint32_t>(std::max<int64_t>(spec.bp, 0))});
+    ImGui::TextWrapped("%s", where.c_str());
+    const std::string band = bands_.band_at(spec.chromosome, static_cast<uint32_t>(std::max<int64_t>(spec.bp, 0)));
+    if (!band.empty()) ImGui::SameLine(), ImGui::TextDisabled("(%s)", band.c_str());
+    ImGui::SetNextItemWidth(-1);
+    const bool enter = ImGui::InputTextWithHint("##search", "chr7:55,000,000 or TP53", &search_text_, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (enter) do_search(search_text_);
+    if (!search_text_.empty() && search_text_.find(':') == std::string::npos && ImGui::IsItemActive()) {
+        // Completion: the gene symbols starting with what was typed, most cited first.
+        for (const app::Gene* g : genes_.complete(search_text_, kCompletions)) {
+            if (ImGui::Selectable(fmt::format("{}  {}  {}", g->symbol, g->chrom, g->description).c_str())) {
+                search_text_ = g->symbol;
+                do_search(g->symbol);
+            }
+        }
+    }
+    if (!search_hint_.empty()) ImGui::TextColored(kErrorColour, "%s", search_hint_.c_str());
+    draw_ideogram();
+    if (ImGui::TreeNode("Chromosome copies")) {
+        const auto& pal = frame_.theme.palette;
+        for (uint32_t c = 0; c < genome_->chromosomes.size(); ++c) {
+            const size_t pi = 2 * static_cast<size_t>(c);
+            if (pi < pal.size()) {
+                const ImVec2 p = ImGui::GetCursorScreenPos();
+                const float h = ImGui::GetTextLineHeight();
+                ImGui::GetWindowDrawList()->AddRectFilled(p, {p.x + h, p.y + h}, rgb(pal[pi]));
+                ImGui::Dummy({h, h});
+                ImGui::SameLine();
+            }
+            if (ImGui::Selectable(fmt::format("{}##copy{}", app::copy_label(*genome_, c), c).c_str(), c == f.chromosome)) {
+                const auto& ch = genome_->chromosomes[c];
+                nav_->focus_on(*genome_, {ch.name, ch.copy_index, -1}, params_);
+                dirty_ = true;
+            }
+        }
+        ImGui::TreePop();
+    }
+}
+
+void Viewer::draw_ideogram() {
+    const auto& ch = genome_->chromosomes[nav_->focus().chromosome];
+    const auto& b = bands_.of(ch.name);
+    const float w = ImGui::GetContentRegionAvail().x, h = 18;
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const double len = std::max<double>(1, ch.length);
+    if (b.empty()) {
+        dl->AddRectFilled(p, {p.x + w, p.y + h}, ImGui::GetColorU32(ImGuiCol_FrameBg));
+    } else {
+        for (const auto& band : b) {
+            if (band.start >= ch.length) break;
+            const float x0 = p.x + static_cast<float>(band.start / len) * w;
+            const float x1 = p.x + static_cast<float>(std::min<double>(band.end, len) / len) * w;
+            const float g = app::Cytobands::shade(band.stain);
+            const float inset = band.stain == "acen" ? 4.f : 0.f;
+            dl->AddRectFilled({x0, p.y + inset}, {std::max(x1, x0 + 1), p.y + h - inset},
+                              ImGui::ColorConvertFloat4ToU32({g, g, g, 1}));
+        }
+    }
+    dl->AddRect(p, {p.x + w, p.y + h}, ImGui::GetColorU32(ImGuiCol_Border));
+    const auto spec = nav_->focus_spec(*genome_);
+    const float mx = p.x + static_cast<float>(static_cast<double>(std::max<int64_t>(spec.bp, 0)) / len) * w;
+    dl->AddTriangleFilled({mx - 5, p.y - 2}, {mx + 5, p.y - 2}, {mx, p.y + 6}, IM_COL32(200, 30, 30, 255));
+    dl->AddLine({mx, p.y}, {mx, p.y + h}, IM_COL32(200, 30, 30, 255), 2);
+    ImGui::InvisibleButton("##ideogram", {w, h});
+    if (ImGui::IsItemHovered()) {
+        const double u = std::clamp((ImGui::GetIO().MousePos.x - p.x) / w, 0.0f, 1.0f);
+        const auto bp = static_cast<uint32_t>(u * (len - 1));
+        const std::string at = bands_.band_at(ch.name, bp);
+        ImGui::SetTooltip("%s:%s %s (click to go there)", ch.name.c_str(), app::with_commas(bp + 1ull).c_str(), at.c_str());
+        if (ImGui::IsItemClicked()) {
+            nav_->focus_on(*genome_, {ch.name, ch.copy_index, bp}, params_);
+            dirty_ = true;
+        }
+    }
+}
+
+void Viewer::panel_parameters() {
+    static const scale::ScaleParams defaults;
+    for (const auto& spec : scale::param_specs()) {
+        double& v = params_.*(spec.field);
+        ImGui::PushID(spec.name);
+        ImGui::SetNextItemWidth(150);
+        if (ImGui::SliderScalar(spec.name, ImGuiDataType_Double, &v, &spec.min, &spec.max, "%.3g")) {
+            // The phases keep their order: a begin dragged past its end moves the end.
+            if (scale::check(params_).empty()) dirty_ = true;
+            else v = std::clamp(v, spec.min, spec.max), dirty_ = scale::check(params_).empty();
+        }
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (--%s, %g to %g)", spec.help, spec.name, spec.min, spec.max);
+        if (v != defaults.*(spec.field)) {
+            ImGui::SameLine();
+            if (ImGui::SmallButton("reset")) {
+                v = defaults.*(spec.field);
+                dirty_ = true;
+            }
+        }
+        ImGui::PopID();
+    }
+    if (!scale::check(params_).empty()) ImGui::TextColored(kErrorColour, "%s", scale::check(params_).c_str());
+    ImGui::Separator();
+    for (const auto& name : scale::builtin_preset_names()) {
+        if (ImGui::Button(name.c_str())) {
+            params_ = scale::builtin_preset(name);
+            dirty_ = true;
+            status_ = "parameters: " + name;
+        }
+        ImGui::SameLine();
+    }
+    if (ImGui::Button("defaults")) {
+        params_ = {};
+        dirty_ = true;
+    }
+    ImGui::SetNextItemWidth(180);
+    ImGui::InputText("##preset", &preset_path_);
+    ImGui::SameLine();
+    if (ImGui::Button("Save")) {
+        try {
+            io::AtomicFile f(preset_path_);
+            const std::string text = scale::params_to_json(params_);
+            f.write(text.data(), text.size());
+            f.commit();
+            status_ = "wrote " + preset_path_ + " (render and tour read it with --params)";
+        } catch (const std::exception& e) {
+            set_error(e.what());
+        }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Load")) {
+        try {
+            params_ = scale::params_from_json(io::read_file(preset_path_), preset_path_);
+            dirty_ = true;
+        } catch (const std::exception& e) {
+            set_error(e.what());
+        }
+    }
+    if (dirty_) last_input_ = Clock::now();
+}
+
+void Viewer::panel_display() {
+    bool histones = params_.histones > 0.5;
+    if (ImGui::Checkbox("histones", &histones)) {
+        params_.histones = histones ? 1 : 0;
+        dirty_ = true;
+    }
+    int samples = static_cast<int>(params_.ssao_samples);
+    ImGui::TextUnformatted("SSAO quality");
+    for (int q : {8, 16, 32}) {
+        ImGui::SameLine();
+        if (ImGui::RadioButton(fmt::format("{}", q).c_str(), samples == q)) {
+            params_.ssao_samples = q;
+            dirty_ = true;
+        }
+    }
+    ImGui::Checkbox("faster while moving (lower resolution, no SSAO)", &opt_.adapt);
+    ImGui::Checkbox("frame time", &show_overlay_);
+}
+
+void Viewer::draw_tooltip() {
+    if (hover_.title.empty() || ImGui::GetIO().WantCaptureMouse || (input_ && input_->dragging())) return;
+    ImGui::BeginTooltip();
+    ImGui::TextUnformatted(hover_.title.c_str());
+    for (const auto& l : hover_.lines) ImGui::TextDisabled("%s", l.c_str());
+    ImGui::EndTooltip();
+}
+
+void Viewer::draw_overlay() {
+    if (!show_overlay_ || frame_times_.empty()) return;
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos({vp->WorkPos.x + vp->WorkSize.x - 8, vp->WorkPos.y + vp->WorkSize.y - 8}, ImGuiCond_Always, {1, 1});
+    ImGui::SetNextWindowBgAlpha(0.6f);
+    const ImGuiWindowFlags fl = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                                ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
+    if (ImGui::Begin("##frame time", nullptr, fl)) {
+        ImGui::Text("%.0f ms (frame layer %.1f ms), %s spheres, %s", frame_ms_, build_ms_, app::with_commas(spheres_).c_str(),
+                    frame_full_ ? "full quality" : "moving: 1/2 resolution, no SSAO");
+        std::vector<float> t(frame_times_.begin(), frame_times_.end());
+        ImGui::PlotLines("##times", t.data(), static_cast<int>(t.size()), 0, nullptr, 0, FLT_MAX, {260, 36});
+    }
+    ImGui::End();
+}
+
+void Viewer::draw_loading() {
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos({vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y * 0.5f}, ImGuiCond_Always, {0.5f, 0.5f});
+    ImGui::SetNextWindowSize({420, 0});
+    if (ImGui::Begin("Loading", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize)) {
+        if (loader_.busy()) {
+            ImGui::Text("loading %s ... %.0f s", loader_.label().c_str(), loader_.seconds());
+            const float p = loader_.progress();
+            // Unknown progress (reading a file): a bar that moves.
+            ImGui::ProgressBar(p >= 0 ? p : static_cast<float>(std::fmod(loader_.seconds() * 0.5, 1.0)), {-1, 0},
+                               p >= 0 ? nullptr : "reading");
+            ImGui::TextDisabled("the built-in genome is generated once (a few seconds), then read from the cache");
+        } else if (!error_.empty()) {
+            ImGui::TextColored(kErrorColour, "%s", error_.c_str());
+            ImGui::TextUnformatted("File > Open another genome, or drop one on the window.");
+        }
+    }
+    ImGui::End();
+}
+
+void Viewer::draw_help() {
+    if (!show_help_) return;
+    ImGui::SetNextWindowSize({560, 0}, ImGuiCond_FirstUseEver);
+    if (ImGui::Begin("Help (F1)", &show_help_)) {
+        ImGui::TextUnformatted(app::controls_help());
+        ImGui::Separator();
+        ImGui::TextWrapped("The levels (Table 1 of the ScaleTrotter paper): 0 nucleus, 1 chromosome, 2 chromosome with detail, 3 fibers, "
+                           "4 nucleosomes, 5 nucleotides, 6 nucleotides with detail, 7 atoms. Between two levels the finer one "
+                           "appears inside the coarser (visual scale embedding) or the colours change.");
+    }
+    ImGui::End();
+}
+
+}  // namespace st::viewer

@@ -1,0 +1,559 @@
+// The viewer's loop: window events to st_app's input mapper, the script
+// replay, the rendering policy (lower resolution and no SSAO while the
+// camera moves, one full-quality frame when it stops), the hover pick, and
+// presenting the frame under the ImGui panels. GLFW and ImGui stay here
+// and in panels.cpp; everything else is st_app, the frame layer and the
+// renderer the CLI uses.
+#include <epoxy/gl.h>  // before GLFW, which includes no GL header with GLFW_INCLUDE_NONE
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <unistd.h>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include "core/app/search.hpp"
+#include "core/frame/pick.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/files.hpp"
+#include "core/io/png.hpp"
+#include "core/scale/semantic.hpp"
+#include "scene.hpp"
+#include "viewer_impl.hpp"
+
+namespace st::viewer {
+namespace {
+
+constexpr float kHoverHighlight = 0.3f;  // lightening of the element a click would focus
+constexpr size_t kFrameTimesKept = 120;
+
+// Resident memory of this process (Linux /proc; 0 elsewhere).
+double resident_mb() {
+    std::FILE* f = std::fopen("/proc/self/statm", "r");
+    if (!f) return 0;
+    long pages = 0, resident = 0;
+    const int n = std::fscanf(f, "%ld %ld", &pages, &resident);
+    std::fclose(f);
+    return n == 2 ? static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0) : 0;
+}
+
+Viewer* self(GLFWwindow* w) { return static_cast<Viewer*>(glfwGetWindowUserPointer(w)); }
+
+std::optional<app::KeyEvent> key_event(int key, int mods) {
+    app::KeyEvent k;
+    k.shift = (mods & GLFW_MOD_SHIFT) != 0;
+    if (key == GLFW_KEY_EQUAL || key == GLFW_KEY_KP_ADD) k.key = app::Key::Plus;
+    else if (key == GLFW_KEY_MINUS || key == GLFW_KEY_KP_SUBTRACT) k.key = app::Key::Minus;
+    else if (key == GLFW_KEY_PAGE_UP) k.key = app::Key::PageUp;
+    else if (key == GLFW_KEY_PAGE_DOWN) k.key = app::Key::PageDown;
+    else if (key == GLFW_KEY_HOME) k.key = app::Key::Home;
+    else if (key >= GLFW_KEY_0 && key <= GLFW_KEY_9) k = {app::Key::Digit, key - GLFW_KEY_0, k.shift};
+    else if (key >= GLFW_KEY_KP_0 && key <= GLFW_KEY_KP_9) k = {app::Key::Digit, key - GLFW_KEY_KP_0, k.shift};
+    else if (key == GLFW_KEY_P) k.key = app::Key::Screenshot;
+    else if (key == GLFW_KEY_K) k.key = app::Key::Keyframe;
+    else if (key == GLFW_KEY_F1) k.key = app::Key::Help;
+    else if (key == GLFW_KEY_ESCAPE) k.key = app::Key::Escape;
+    else return std::nullopt;
+    // Shift+= is '+' on most layouts: the step stays normal.
+    if (key == GLFW_KEY_EQUAL) k.shift = false;
+    return k;
+}
+
+bool same_target(const std::optional<app::ClickTarget>& a, const std::optional<app::ClickTarget>& b) {
+    if (a.has_value() != b.has_value()) return false;
+    return !a || (a->level == b->level && a->element == b->element);
+}
+
+std::string timestamped(const char* stem, const char* ext) {
+    const std::time_t t = std::time(nullptr);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&t));
+    return fmt::format("{}-{}.{}", stem, buf, ext);
+}
+
+}  // namespace
+
+Viewer::Viewer(const ViewerOptions& o) : opt_(o), params_(o.view.params) {
+    if (!o.script.empty()) {
+        script_ = app::parse_script(io::read_file(o.script), o.script);  // a bad script fails before the window opens
+        scripted_ = true;
+    }
+}
+
+Viewer::~Viewer() {
+    renderer_.reset();
+    if (win_) {
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+        glfwDestroyWindow(win_);
+        glfwTerminate();
+    }
+}
+
+bool Viewer::open_window() {
+    glfwSetErrorCallback([](int code, const char* what) { spdlog::debug("GLFW error {}: {}", code, what); });
+    if (!glfwInit()) {
+        spdlog::error("view: no display to open a window on{} (render and tour work without one: scaletrotter render --help)",
+                      std::getenv("DISPLAY") ? "" : " (DISPLAY is not set)");
+        return false;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // high-DPI screens: the window keeps its size in points
+    win_ = glfwCreateWindow(opt_.width, opt_.height, "ScaleTrotter", nullptr, nullptr);
+    if (!win_) {
+        spdlog::error("view: cannot open an OpenGL 3.3 window on this display");
+        glfwTerminate();
+        return false;
+    }
+    glfwMakeContextCurrent(win_);
+    glfwSwapInterval(scripted_ ? 0 : 1);
+    glfwSetWindowUserPointer(win_, this);
+    // Ours first: ImGui's backend chains to the callbacks installed before it.
+    glfwSetCursorPosCallback(win_, [](GLFWwindow* w, double x, double y) { self(w)->on_cursor(x, y); });
+    glfwSetMouseButtonCallback(win_, [](GLFWwindow* w, int b, int a, int m) { self(w)->on_button(b, a, m); });
+    glfwSetScrollCallback(win_, [](GLFWwindow* w, double dx, double dy) { self(w)->on_scroll(dx, dy); });
+    glfwSetKeyCallback(win_, [](GLFWwindow* w, int k, int s, int a, int m) { self(w)->on_key(k, s, a, m); });
+    glfwSetDropCallback(win_, [](GLFWwindow* w, int n, const char** p) { self(w)->on_drop(n, p); });
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // the layout is the program's, not a file beside it
+    ImGui::StyleColorsLight();
+    float xs = 1, ys = 1;
+    glfwGetWindowContentScale(win_, &xs, &ys);
+    if (xs > 1.01f) {
+        ImGui::GetStyle().ScaleAllSizes(xs);
+        ImGui::GetIO().FontGlobalScale = xs;
+    }
+    ImGui_ImplGlfw_InitForOpenGL(win_, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+    ctx_ = std::make_unique<render::CurrentContext>();
+    glfwGetFramebufferSize(win_, &fb_w_, &fb_h_);
+    glfwGetWindowSize(win_, &win_w_, &win_h_);
+    spdlog::info("view: {} ({}x{} pixels)", ctx_->description(), fb_w_, fb_h_);
+    return true;
+}
+
+int Viewer::run() {
+    cli::prefer_llvmpipe_threads();
+    if (!open_window()) return 1;
+    try {
+        assets_ = std::make_unique<cli::SceneAssets>(opt_.view.template_file, opt_.view.fasta_file);
+    } catch (const std::exception& e) {
+        spdlog::error("view: {}", e.what());
+        return 1;
+    }
+    loader_.start(opt_.view.source, opt_.view.source.file.empty() ? "the built-in genome" : opt_.view.source.file);
+    frame_loop();
+    if (script_failed_) return 1;
+    return 0;
+}
+
+void Viewer::frame_loop() {
+    while (!glfwWindowShouldClose(win_) && !quit_) {
+        if (!scripted_ && idle() && !loader_.busy()) glfwWaitEventsTimeout(0.25);
+        else glfwPollEvents();
+        if (auto r = loader_.take()) {
+            if (!r->genome) {
+                set_error(fmt::format("cannot open {}: {}", r->source.empty() ? "the genome" : r->source, r->error));
+            } else {
+                for (const auto& n : r->notes) spdlog::info("{}", n);
+                const bool first = !genome_;
+                renderer_.reset();
+                cache_ = std::make_unique<frame::FrameCache>();
+                genome_ = std::move(r->genome);
+                genome_name_ = r->source;
+                plan::Focus focus;
+                try {
+                    focus = plan::resolve_focus(*genome_, first && !opt_.view.focus.empty() ? plan::parse_focus(opt_.view.focus) : plan::FocusSpec{},
+                                                params_);
+                } catch (const std::exception& e) {
+                    set_error(fmt::format("--focus: {}", e.what()));
+                    focus = plan::resolve_focus(*genome_, {}, params_);
+                }
+                nav_.emplace(*genome_, focus, first ? opt_.start_scale : 0.0);
+                nav_->set_offset(opt_.view.offset);
+                input_.emplace(*nav_);
+                renderer_ = std::make_unique<render::Renderer>(*ctx_, frame::Viewport{std::max(16, fb_w_), std::max(16, fb_h_)});
+                have_frame_ = false;
+                hover_target_.reset();
+                dirty_ = true;
+                if (!first) error_.clear();
+                status_ = fmt::format("loaded {}", genome_name_);
+                spdlog::info("view: {}", status_);
+            }
+        }
+        const auto now = Clock::now();
+        const double dt = std::chrono::duration<double>(now - last_tick_).count();
+        last_tick_ = now;
+        int fw = 0, fh = 0;
+        glfwGetFramebufferSize(win_, &fw, &fh);
+        glfwGetWindowSize(win_, &win_w_, &win_h_);
+        if (fw != fb_w_ || fh != fb_h_) {
+            fb_w_ = fw;
+            fb_h_ = fh;
+            dirty_ = true;
+            last_input_ = now;  // a resize drag is motion
+        }
+        step_script();
+        if (nav_ && nav_->update(dt)) dirty_ = true;
+        if (genome_ && renderer_ && fb_w_ >= 16 && fb_h_ >= 16) {
+            try {
+                const bool mv = moving();
+                if (mv && dirty_) render_view(!opt_.adapt);
+                else if (!mv && (dirty_ || !frame_full_)) render_view(true);
+                update_hover();
+            } catch (const std::exception& e) {
+                set_error(fmt::format("drawing failed: {}", e.what()));
+                dirty_ = false;
+                frame_full_ = true;
+            }
+        }
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glViewport(0, 0, fb_w_, fb_h_);
+        glClearColor(1, 1, 1, 1);
+        glClear(GL_COLOR_BUFFER_BIT);
+        if (have_frame_ && renderer_) renderer_->present(fb_w_, fb_h_);
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        draw_panels();
+        ImGui::Render();
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        glfwSwapBuffers(win_);
+    }
+}
+
+bool Viewer::moving() const {
+    if (!nav_) return false;
+    const double since = std::chrono::duration<double>(Clock::now() - last_input_).count();
+    return nav_->animating() || (input_ && input_->dragging()) || since < kSettleSeconds || slider_active_;
+}
+
+bool Viewer::idle() const {
+    return !loader_.busy() && genome_ && nav_ && !moving() && frame_full_ && !dirty_ && drag_left_ == 0;
+}
+
+void Viewer::render_view(bool full) {
+    const int w = full ? fb_w_ : std::max(16, fb_w_ / kMotionDivisor);
+    const int h = full ? fb_h_ : std::max(16, fb_h_ / kMotionDivisor);
+    renderer_->resize({w, h});
+    const auto t0 = Clock::now();
+    plan::RenderPlan p = nav_->plan(*genome_, params_);
+    if (hover_target_) app::Navigator::highlight(p, *genome_, *hover_target_, kHoverHighlight);
+    frame_ = frame::build_frame(*genome_, p, params_, assets_->get(), {w, h}, *cache_);
+    const auto t1 = Clock::now();
+    if (!full)
+        for (auto& l : frame_.layers) l.ao.enabled = false;  // motion: no SSAO
+    const auto stats = renderer_->draw(frame_);
+    glFinish();  // the frame time is the frame's, not the next swap's
+    const auto t2 = Clock::now();
+    build_ms_ = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    frame_ms_ = std::chrono::duration<double, std::milli>(t2 - t0).count();
+    frame_times_.push_back(frame_ms_);
+    if (frame_times_.size() > kFrameTimesKept) frame_times_.pop_front();
+    spheres_ = stats.spheres;
+    have_frame_ = true;
+    frame_full_ = full;
+    dirty_ = false;
+    scale_history_.push_back(p.scale);
+    if (full) cursor_moved_ = true;  // what is under the cursor may have changed (only full frames: no ping-pong with motion frames)
+}
+
+frame::PickResult Viewer::pick_at(double x, double y) {
+    if (!have_frame_ || !renderer_ || win_w_ <= 0 || win_h_ <= 0) return {};
+    const double sx = static_cast<double>(renderer_->width()) / win_w_, sy = static_cast<double>(renderer_->height()) / win_h_;
+    const auto ids = renderer_->pixel_ids(static_cast<int>(x * sx), static_cast<int>(y * sy));
+    return frame::resolve_pick(*genome_, frame_, ids);
+}
+
+void Viewer::update_hover() {
+    const bool over_ui = ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse && !scripted_;
+    const bool inside = cursor_x_ >= 0 && cursor_y_ >= 0 && cursor_x_ < win_w_ && cursor_y_ < win_h_;
+    if (over_ui || !inside || (input_ && input_->dragging())) {
+        if (hover_target_) {
+            hover_target_.reset();
+            dirty_ = true;
+        }
+        hover_ = {};
+        return;
+    }
+    if (!cursor_moved_) return;
+    cursor_moved_ = false;
+    const auto hit = pick_at(cursor_x_, cursor_y_);
+    const auto t = nav_->click_target(*genome_, hit);
+    const bool grch38 = genome_->assembly.empty() || genome_->assembly == "hg38" || genome_->assembly == "GRCh38";
+    hover_ = app::describe(*genome_, hit, grch38 ? &genes_ : nullptr, opt_.view.template_file.empty());
+    if (!same_target(t, hover_target_)) {
+        hover_target_ = t;
+        dirty_ = true;
+        last_input_ = Clock::now();  // redrawn quickly first, then at full quality
+    }
+}
+
+void Viewer::on_cursor(double x, double y) {
+    cursor_x_ = x;
+    cursor_y_ = y;
+    cursor_moved_ = true;
+    if (!input_) return;
+    const bool was = input_->dragging();
+    input_->move(x, y, win_h_);
+    if (input_->dragging() || was) {
+        last_input_ = Clock::now();
+        dirty_ = true;
+    }
+}
+
+void Viewer::on_button(int button, int action, int) {
+    if (!input_ || scripted_) return;
+    if (action == GLFW_PRESS && ImGui::GetIO().WantCaptureMouse) return;
+    const app::Button b = button == GLFW_MOUSE_BUTTON_LEFT ? app::Button::Left
+                          : button == GLFW_MOUSE_BUTTON_RIGHT ? app::Button::Right
+                                                               : app::Button::Middle;
+    double x = 0, y = 0;
+    glfwGetCursorPos(win_, &x, &y);
+    if (action == GLFW_PRESS) {
+        input_->press(b, x, y);
+    } else if (auto a = input_->release(b, x, y, *genome_, params_)) {
+        handle(*a);
+    }
+    last_input_ = Clock::now();
+    dirty_ = true;
+}
+
+void Viewer::on_scroll(double, double dy) {
+    if (!input_ || scripted_ || ImGui::GetIO().WantCaptureMouse) return;
+    input_->wheel(dy, glfwGetKey(win_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(win_, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS);
+    last_input_ = Clock::now();
+}
+
+void Viewer::on_key(int key, int, int action, int mods) {
+    if (scripted_ || (action != GLFW_PRESS && action != GLFW_REPEAT) || ImGui::GetIO().WantCaptureKeyboard) return;
+    const auto k = key_event(key, mods);
+    if (!k) return;
+    if (!input_) {
+        if (k->key == app::Key::Escape) quit_ = true;
+        if (k->key == app::Key::Help) show_help_ = !show_help_;
+        return;
+    }
+    if (auto a = input_->key(*k)) handle(*a);
+    last_input_ = Clock::now();
+}
+
+void Viewer::on_drop(int count, const char** paths) {
+    if (count > 0) open_file(paths[0]);
+}
+
+void Viewer::handle(const app::AppAction& a) {
+    switch (a.kind) {
+        case app::AppAction::Kind::Click: {
+            const auto hit = pick_at(a.x, a.y);
+            try {
+                if (nav_->click(*genome_, hit, params_)) {
+                    const auto spec = nav_->focus_spec(*genome_);
+                    status_ = fmt::format("focus: {}", app::range_label(spec.chromosome, {static_cast<uint32_t>(std::max<int64_t>(spec.bp, 0)),
+                                                                                          static_cast<uint32_t>(std::max<int64_t>(spec.bp, 0))}));
+                }
+            } catch (const std::exception& e) {
+                set_error(e.what());
+            }
+            hover_target_.reset();
+            dirty_ = true;
+            break;
+        }
+        case app::AppAction::Kind::Screenshot: {
+            const std::string path = shot_path_.empty() ? timestamped("scaletrotter", "png") : shot_path_;
+            status_ = screenshot(path, 0, 0);
+            break;
+        }
+        case app::AppAction::Kind::Keyframe: add_keyframe(); break;
+        case app::AppAction::Kind::Help: show_help_ = !show_help_; break;
+        case app::AppAction::Kind::Quit: quit_ = true; break;
+    }
+}
+
+void Viewer::open_file(const std::string& path) {
+    if (loader_.busy()) {
+        set_error("a genome is still loading; try again when it is done");
+        return;
+    }
+    cli::GenomeOptions o = opt_.view.source;
+    o.file = path;
+    o.format = "auto";
+    loader_.start(o, path);
+    status_ = fmt::format("opening {}", path);
+}
+
+std::string Viewer::screenshot(const std::string& path, int w, int h) {
+    if (!genome_ || !nav_) return "nothing to take a screenshot of yet";
+    if (w <= 0 || h <= 0) {
+        w = fb_w_;
+        h = fb_h_;
+    }
+    try {
+        // Re-rendered offscreen at full quality, whatever the window showed.
+        render::Renderer shot(*ctx_, {w, h});
+        const plan::RenderPlan p = nav_->plan(*genome_, params_);
+        const frame::Frame f = frame::build_frame(*genome_, p, params_, assets_->get(), {w, h}, *cache_);
+        shot.draw(f);
+        const render::Image img = shot.read_image();
+        io::write_png(path, img.width, img.height, img.rgba);
+        const std::string msg = fmt::format("wrote {} ({}x{}, scale {:.2f}, {})", path, w, h, p.scale, scale::info(p.level).name);
+        spdlog::info("view: {}", msg);
+        return msg;
+    } catch (const std::exception& e) {
+        set_error(fmt::format("screenshot {}: {}", path, e.what()));
+        return "";
+    }
+}
+
+void Viewer::add_keyframe() {
+    if (!nav_) return;
+    keyframes_.push_back({nav_->scale(), nav_->offset(), nav_->azimuth_deg() + params_.azimuth_deg,
+                          nav_->elevation_deg() + params_.elevation_deg, nav_->focus_spec(*genome_)});
+    status_ = fmt::format("keyframe {} added (File > Save keyframes)", keyframes_.size());
+}
+
+void Viewer::set_error(const std::string& e) {
+    error_ = e;
+    spdlog::error("view: {}", e);
+}
+
+void Viewer::do_search(const std::string& text) {
+    if (!genome_ || !nav_) return;
+    try {
+        const app::SearchHit hit = app::search(text, *genome_, genes_);
+        nav_->focus_on(*genome_, hit.spec, params_, static_cast<double>(scale::Semantic::Chromosome));
+        status_ = "found " + hit.label;
+        search_hint_.clear();
+        error_.clear();
+        hover_target_.reset();
+        dirty_ = true;
+        last_input_ = Clock::now();
+    } catch (const std::exception& e) {
+        search_hint_ = e.what();
+        set_error(e.what());
+    }
+}
+
+app::ViewState Viewer::view_state() const {
+    app::ViewState v;
+    if (nav_ && genome_) {
+        v.scale = std::clamp(nav_->scale() + nav_->offset(), 0.0, static_cast<double>(scale::kSemanticCount - 1));
+        v.level = std::string(scale::info(static_cast<scale::Semantic>(std::min(static_cast<int>(v.scale), scale::kSemanticCount - 1))).name);
+        const auto spec = nav_->focus_spec(*genome_);
+        v.focus_chromosome = spec.chromosome;
+        v.focus_bp = spec.bp;
+    }
+    v.genome = genome_name_;
+    v.error = error_;
+    v.scale_history = scale_history_;
+    v.rss_mb = resident_mb();
+    v.rss_marked_mb = rss_marked_mb_;
+    return v;
+}
+
+void Viewer::step_script() {
+    if (!scripted_ || quit_) return;
+    const auto now = Clock::now();
+    if (!genome_ && (loader_.busy() || error_.empty())) return;  // the first genome first
+    if (!genome_) {
+        spdlog::error("script: no genome could be loaded: {}", error_);
+        script_failed_ = quit_ = true;
+        return;
+    }
+    if (drag_left_ > 0) {
+        const double u = 1.0 - static_cast<double>(drag_left_ - 1) / drag_.steps;
+        const double x = drag_.x + (drag_.x1 - drag_.x) * u, y = drag_.y + (drag_.y1 - drag_.y) * u;
+        on_cursor(x, y);
+        if (--drag_left_ == 0) input_->release(drag_.button, drag_.x1, drag_.y1, *genome_, params_);
+        last_input_ = now;
+        dirty_ = true;
+        return;
+    }
+    if (now < wait_until_) return;
+    if (waiting_idle_) {
+        if (!idle()) {
+            if (std::chrono::duration<double>(now - idle_wait_since_).count() > kScriptIdleTimeout_s) {
+                spdlog::error("script line {}: wait-idle: still busy after {} s", script_[script_at_ - 1].line, kScriptIdleTimeout_s);
+                script_failed_ = quit_ = true;
+            }
+            return;
+        }
+        waiting_idle_ = false;
+    }
+    while (script_at_ < script_.size() && !quit_) {
+        const app::ScriptStep& s = script_[script_at_++];
+        using Op = app::ScriptStep::Op;
+        switch (s.op) {
+            case Op::Wheel:
+                input_->wheel(s.x, s.fine);
+                last_input_ = now;
+                return;  // one input event per frame, as a hand gives them
+            case Op::Move: on_cursor(s.x, s.y); return;
+            case Op::Click:
+                on_cursor(s.x, s.y);
+                input_->press(app::Button::Left, s.x, s.y);
+                if (auto a = input_->release(app::Button::Left, s.x, s.y, *genome_, params_)) handle(*a);
+                last_input_ = now;
+                return;
+            case Op::Drag:
+                drag_ = s;
+                on_cursor(s.x, s.y);
+                input_->press(s.button, s.x, s.y);
+                drag_left_ = s.steps;
+                return;
+            case Op::Key:
+                if (auto a = input_->key(s.key)) handle(*a);
+                last_input_ = now;
+                return;
+            case Op::Type: search_text_ = s.text; break;
+            case Op::Search:
+                search_text_ = s.text;
+                do_search(s.text);
+                return;
+            case Op::Open: open_file(s.text); return;
+            case Op::Wait: wait_until_ = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s.x)); return;
+            case Op::WaitIdle:
+                waiting_idle_ = true;
+                idle_wait_since_ = now;
+                return;
+            case Op::Screenshot: screenshot(s.text, s.width, s.height); break;
+            case Op::Mark: scale_history_.clear(); break;
+            case Op::MarkMemory:
+                rss_marked_mb_ = resident_mb();
+                spdlog::info("script line {}: resident memory {:.1f} MB", s.line, rss_marked_mb_);
+                break;
+            case Op::Expect: {
+                const std::string fail = app::check(s, view_state());
+                if (!fail.empty()) {
+                    spdlog::error("script {}: {}", opt_.script, fail);
+                    script_failed_ = quit_ = true;
+                    return;
+                }
+                spdlog::info("script line {}: expect {} holds", s.line, s.text);
+                break;
+            }
+            case Op::Quit: quit_ = true; return;
+        }
+    }
+    if (script_at_ >= script_.size()) quit_ = true;
+}
+
+int run_viewer(const ViewerOptions& o) {
+    Viewer v(o);
+    return v.run();
+}
+
+}  // namespace st::viewer

@@ -1,0 +1,139 @@
+// The viewer's state and its parts: the loop and the rendering policy
+// (viewer.cpp), the ImGui panels (panels.cpp). Internal to apps/viewer.
+#pragma once
+
+#include <chrono>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "assets.hpp"
+#include "core/app/describe.hpp"
+#include "core/app/genes.hpp"
+#include "core/app/input.hpp"
+#include "core/app/navigator.hpp"
+#include "core/app/script.hpp"
+#include "core/frame/build_frame.hpp"
+#include "loader.hpp"
+#include "render/gl_context.hpp"
+#include "render/renderer.hpp"
+#include "viewer.hpp"
+
+struct GLFWwindow;
+
+namespace st::viewer {
+
+using Clock = std::chrono::steady_clock;
+
+// While the camera moves (and this long after the last input) frames are
+// drawn at a lower resolution without SSAO; then one full-quality frame.
+inline constexpr double kSettleSeconds = 0.15;
+inline constexpr int kMotionDivisor = 2;          // motion frames at 1/2 of the window's pixels
+inline constexpr double kScriptIdleTimeout_s = 300;  // a wait-idle that never ends fails the script
+
+struct Keyframe {
+    double scale, offset, azimuth_deg, elevation_deg;
+    plan::FocusSpec focus;
+};
+
+class Viewer {
+public:
+    explicit Viewer(const ViewerOptions& o);
+    ~Viewer();
+    int run();
+
+    // Window callbacks (viewer.cpp).
+    void on_cursor(double x, double y);
+    void on_button(int button, int action, int mods);
+    void on_scroll(double dx, double dy);
+    void on_key(int key, int scancode, int action, int mods);
+    void on_drop(int count, const char** paths);
+
+private:
+    // viewer.cpp
+    bool open_window();
+    void frame_loop();
+    void apply_loaded();
+    void render_view(bool full);
+    void update_hover();
+    frame::PickResult pick_at(double x, double y);
+    void handle(const app::AppAction& a);
+    void open_file(const std::string& path);
+    std::string screenshot(const std::string& path, int w, int h);
+    void add_keyframe();
+    bool moving() const;
+    bool idle() const;
+    void step_script();
+    app::ViewState view_state() const;
+    void set_error(const std::string& e);
+    void do_search(const std::string& text);
+    // panels.cpp
+    void draw_panels();
+    void panel_journey();
+    void panel_focus();
+    void panel_parameters();
+    void panel_display();
+    void draw_menu();
+    void draw_tooltip();
+    void draw_overlay();
+    void draw_loading();
+    void draw_help();
+    void draw_ideogram();
+
+    ViewerOptions opt_;
+    GLFWwindow* win_ = nullptr;
+    int fb_w_ = 0, fb_h_ = 0, win_w_ = 0, win_h_ = 0;
+    std::unique_ptr<render::CurrentContext> ctx_;
+    std::unique_ptr<render::Renderer> renderer_;
+    std::unique_ptr<cli::SceneAssets> assets_;
+    std::unique_ptr<frame::FrameCache> cache_;
+    std::unique_ptr<Genome> genome_;
+    std::string genome_name_;
+    std::optional<app::Navigator> nav_;
+    std::optional<app::InputMapper> input_;
+    GenomeLoader loader_;
+    const app::GeneTable& genes_ = app::GeneTable::builtin();
+    const app::Cytobands& bands_ = app::Cytobands::builtin();
+    scale::ScaleParams params_;
+
+    frame::Frame frame_;
+    bool have_frame_ = false, frame_full_ = false, dirty_ = true;
+    double frame_ms_ = 0, build_ms_ = 0;
+    uint64_t spheres_ = 0;
+    std::deque<double> frame_times_;  // ms, the last frames drawn
+    Clock::time_point last_input_ = Clock::now(), last_tick_ = Clock::now();
+    double cursor_x_ = -1, cursor_y_ = -1;
+    bool cursor_moved_ = false;
+    std::optional<app::ClickTarget> hover_target_;
+    app::Description hover_;
+
+    // UI state
+    std::string error_;
+    std::string status_;
+    std::string search_text_;
+    std::string search_hint_;
+    std::string open_path_;
+    std::string preset_path_ = "scaletrotter-params.json";
+    std::string shot_path_;
+    int shot_w_ = 1920, shot_h_ = 1080;
+    std::string keyframe_path_ = "scaletrotter-path.json";
+    std::vector<Keyframe> keyframes_;
+    bool show_help_ = false, show_overlay_ = true, show_panels_ = true;
+    bool slider_active_ = false;
+
+    // Script replay
+    std::vector<app::ScriptStep> script_;
+    size_t script_at_ = 0;
+    bool scripted_ = false, script_failed_ = false, quit_ = false;
+    Clock::time_point wait_until_{};
+    Clock::time_point idle_wait_since_{};
+    bool waiting_idle_ = false;
+    int drag_left_ = 0;  // drag steps still to move
+    app::ScriptStep drag_;
+    std::vector<double> scale_history_;
+    double rss_marked_mb_ = 0;
+};
+
+}  // namespace st::viewer
