@@ -10,9 +10,12 @@
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include "core/app/camera_path.hpp"
+#include "core/io/files.hpp"
 #include "core/io/formats.hpp"
 #include "core/io/png.hpp"
 #include "core/plan/plan.hpp"
@@ -181,14 +184,20 @@ void add_tour(CLI::App& app, Action& action) {
     auto fps = std::make_shared<int>(30);
     auto size = std::make_shared<std::string>("1280x720");
     auto out = std::make_shared<std::string>();
+    auto path = std::make_shared<std::string>();
     add_view_options(c, *v);
-    c->add_option("--from", *from, "start scale: 0..7 or a level name")->capture_default_str();
-    c->add_option("--to", *to, "end scale: 0..7 or a level name")->capture_default_str();
+    auto* from_opt = c->add_option("--from", *from, "start scale: 0..7 or a level name")->capture_default_str();
+    auto* to_opt = c->add_option("--to", *to, "end scale: 0..7 or a level name")->capture_default_str();
+    c->add_option("--path", *path, "a camera path: JSON keyframes as the viewer saves them (key K, File > Save keyframes); "
+                                   "the tour follows them instead of --from/--to/--focus")
+        ->excludes(from_opt)
+        ->excludes(to_opt)
+        ->excludes(c->get_option("--focus"));
     c->add_option("--seconds", *seconds, "length of the video")->capture_default_str()->check(CLI::Range(0.1, 3600.0));
     c->add_option("--fps", *fps, "frames per second")->capture_default_str()->check(CLI::Range(1, 240));
     c->add_option("--size", *size, "frame size WIDTHxHEIGHT")->capture_default_str();
     c->add_option("-o,--output", *out, "output: a video (.mp4, .mkv, .webm) or a folder for PNG frames")->required();
-    c->callback([&action, c, v, from, to, seconds, fps, size, out] {
+    c->callback([&action, c, v, from, to, seconds, fps, size, out, path] {
         resolve_params(c, *v);
         const double s0 = parse_scale(*from), s1 = parse_scale(*to);
         int w = 0, h = 0;
@@ -198,6 +207,14 @@ void add_tour(CLI::App& app, Action& action) {
         action = [=] {
             const Genome g = load_source(v->source);
             const plan::Focus focus = focus_for(g, *v);
+            std::optional<app::CameraPath> camera_path;
+            if (!path->empty()) {
+                try {
+                    camera_path.emplace(g, app::parse_path(io::read_file(*path), *path), v->params);
+                } catch (const std::invalid_argument& e) {
+                    throw std::runtime_error(fmt::format("--path: {}", e.what()));
+                }
+            }
             Scene scene(g, v->template_file, v->fasta_file, w, h);
             render::Renderer& r = scene.renderer();
             const int frames = std::max(1, static_cast<int>(std::lround(*seconds * *fps)));
@@ -223,7 +240,7 @@ void add_tour(CLI::App& app, Action& action) {
                 // Constant zoom speed (scale is log-distance), eased at both ends.
                 const double u = frames > 1 ? static_cast<double>(f) / (frames - 1) : 0.0;
                 const double e = u * u * (3 - 2 * u);
-                const auto p = plan::build_plan(g, s0 + (s1 - s0) * e, v->offset, focus, v->params);
+                const auto p = camera_path ? camera_path->plan_at(e) : plan::build_plan(g, s0 + (s1 - s0) * e, v->offset, focus, v->params);
                 scene.draw(p, v->params);
                 r.read_image(img);
                 if (pipe) {
@@ -245,7 +262,10 @@ void add_tour(CLI::App& app, Action& action) {
                 }
                 std::filesystem::rename(tmp, *out);
             }
-            spdlog::info("wrote {} ({} frames, {}x{} at {} fps, scale {:.2f} to {:.2f})", *out, frames, w, h, *fps, s0, s1);
+            if (camera_path)
+                spdlog::info("wrote {} ({} frames, {}x{} at {} fps, along the {} keyframes of {})", *out, frames, w, h, *fps, camera_path->size(), *path);
+            else
+                spdlog::info("wrote {} ({} frames, {}x{} at {} fps, scale {:.2f} to {:.2f})", *out, frames, w, h, *fps, s0, s1);
             return 0;
         };
     });

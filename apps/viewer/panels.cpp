@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "core/app/search.hpp"
 #include "core/io/atomic_file.hpp"
@@ -77,17 +76,13 @@ void Viewer::draw_menu() {
         ImGui::SetNextItemWidth(200);
         ImGui::InputText("path file", &keyframe_path_);
         if (ImGui::MenuItem("Save keyframes", nullptr, false, !keyframes_.empty())) {
-            nlohmann::ordered_json j;
-            j["keyframes"] = nlohmann::ordered_json::array();
-            for (const auto& k : keyframes_)
-                j["keyframes"].push_back({{"scale", k.scale}, {"offset", k.offset}, {"azimuth", k.azimuth_deg}, {"elevation", k.elevation_deg},
-                                          {"focus", fmt::format("{}#{}:{}", k.focus.chromosome, k.focus.copy_index, std::max<int64_t>(0, k.focus.bp))}});
             try {
                 io::AtomicFile f(keyframe_path_);
-                const std::string text = j.dump(2) + "\n";
+                const std::string text = app::path_to_json(keyframes_);
                 f.write(text.data(), text.size());
                 f.commit();
-                status_ = fmt::format("wrote {} keyframes to {}", keyframes_.size(), keyframe_path_);
+                status_ = fmt::format("wrote {} keyframes to {} (scaletrotter tour --path {} renders them)", keyframes_.size(), keyframe_path_,
+                                      keyframe_path_);
             } catch (const std::exception& e) {
                 set_error(e.what());
             }
@@ -327,7 +322,8 @@ void Viewer::draw_overlay() {
                                 ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
     if (ImGui::Begin("##frame time", nullptr, fl)) {
         ImGui::Text("%.0f ms (frame layer %.1f ms), %s spheres, %s", frame_ms_, build_ms_, app::with_commas(spheres_).c_str(),
-                    frame_full_ ? "full quality" : "moving: 1/2 resolution, no SSAO");
+                    frame_full_ ? "full quality"
+                                : fmt::format("moving: {}x{}, no SSAO", renderer_ ? renderer_->width() : 0, renderer_ ? renderer_->height() : 0).c_str());
         std::vector<float> t(frame_times_.begin(), frame_times_.end());
         ImGui::PlotLines("##times", t.data(), static_cast<int>(t.size()), 0, nullptr, 0, FLT_MAX, {260, 36});
     }

@@ -28,6 +28,20 @@ expect_eq render-cell-scale "$(grep -c '1000 nm per unit, as given' "$tmp/err")"
 expect_eq render-cell-png "$(head -c 4 "$tmp/cell.png" | tail -c 3)" PNG
 check tour-png 0 "$bin" tour --preset mini --seconds 0.3 --fps 10 --size 160x90 -o "$tmp/frames"
 expect_eq frames "$(ls "$tmp/frames" | wc -l)" 3
+# A camera path (the viewer's keyframes) instead of --from/--to; the last
+# frame is the last keyframe's still.
+cat >"$tmp/path.json" <<'JSON'
+{"keyframes": [{"scale": 0, "focus": "chr7"}, {"scale": 2, "azimuth": 40, "focus": "chr7", "seconds": 1},
+               {"scale": 3, "azimuth": 40, "focus": "chr9#1:300000", "seconds": 1}]}
+JSON
+check tour-path 0 "$bin" tour --preset mini --path "$tmp/path.json" --seconds 0.5 --fps 10 --size 160x90 -o "$tmp/pframes"
+expect_eq path-frames "$(ls "$tmp/pframes" | wc -l)" 5
+check path-last-still 0 "$bin" render --preset mini --scale 3 --azimuth 40 --focus chr9#1:300000 --size 160x90 -o "$tmp/last.png"
+expect_eq path-ends-at-last-key "$(cmp -s "$tmp/last.png" "$tmp/pframes/frame_00004.png"; echo $?)" 0
+echo '{"keyframes": [{"scale": 0, "focus": "chrZ"}]}' >"$tmp/badpath.json"
+check tour-bad-path 1 "$bin" tour --preset mini --path "$tmp/badpath.json" --seconds 0.2 --fps 10 --size 160x90 -o "$tmp/bf"
+expect_eq bad-path-msg "$(grep -c 'keyframe 1' "$tmp/err")" 1
+check tour-path-and-from 2 "$bin" tour --preset mini --path "$tmp/path.json" --from 2 -o "$tmp/x"
 if command -v ffmpeg >/dev/null; then
   check tour-mp4 0 "$bin" tour --preset mini --seconds 0.5 --fps 10 --size 160x90 -o "$tmp/t.mp4"
   expect_eq mp4-frames "$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$tmp/t.mp4")" 5
