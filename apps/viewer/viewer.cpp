@@ -246,8 +246,9 @@ bool Viewer::idle() const {
 }
 
 void Viewer::render_view(bool full) {
-    const int w = full ? fb_w_ : std::max(16, fb_w_ / kMotionDivisor);
-    const int h = full ? fb_h_ : std::max(16, fb_h_ / kMotionDivisor);
+    const double div = full ? 1.0 : kMotionDivisors[motion_step_];
+    const int w = std::max(16, static_cast<int>(std::lround(fb_w_ / div)));
+    const int h = std::max(16, static_cast<int>(std::lround(fb_h_ / div)));
     renderer_->resize({w, h});
     const auto t0 = Clock::now();
     plan::RenderPlan p = nav_->plan(*genome_, params_);
@@ -262,12 +263,21 @@ void Viewer::render_view(bool full) {
     build_ms_ = std::chrono::duration<double, std::milli>(t1 - t0).count();
     frame_ms_ = std::chrono::duration<double, std::milli>(t2 - t0).count();
     frame_times_.push_back(frame_ms_);
+    if (!full) {
+        // The next motion frame's resolution: coarser when this one was over
+        // the budget, finer when it was well under (fragment work follows the pixels).
+        const int last = static_cast<int>(std::size(kMotionDivisors)) - 1;
+        if (frame_ms_ > kMotionBudgetMs * 1.2 && motion_step_ < last) ++motion_step_;
+        else if (frame_ms_ < kMotionBudgetMs * 0.45 && motion_step_ > 0) --motion_step_;
+    }
     if (frame_times_.size() > kFrameTimesKept) frame_times_.pop_front();
     spheres_ = stats.spheres;
     have_frame_ = true;
     frame_full_ = full;
     dirty_ = false;
     scale_history_.push_back(p.scale);
+    frames_.push_back({std::chrono::duration<double>(t2 - started_).count(), frame_ms_, std::chrono::duration<double>(t2 - last_input_).count(),
+                       full, w, h});
     if (full) cursor_moved_ = true;  // what is under the cursor may have changed (only full frames: no ping-pong with motion frames)
 }
 
@@ -421,7 +431,7 @@ std::string Viewer::screenshot(const std::string& path, int w, int h) {
 void Viewer::add_keyframe() {
     if (!nav_) return;
     keyframes_.push_back({nav_->scale(), nav_->offset(), nav_->azimuth_deg() + params_.azimuth_deg,
-                          nav_->elevation_deg() + params_.elevation_deg, nav_->focus_spec(*genome_)});
+                          nav_->elevation_deg() + params_.elevation_deg, nav_->focus_spec(*genome_), -1});
     status_ = fmt::format("keyframe {} added (File > Save keyframes)", keyframes_.size());
 }
 
@@ -530,7 +540,23 @@ void Viewer::step_script() {
                 idle_wait_since_ = now;
                 return;
             case Op::Screenshot: screenshot(s.text, s.width, s.height); break;
-            case Op::Mark: scale_history_.clear(); break;
+            case Op::Mark:
+                scale_history_.clear();
+                frames_.clear();
+                break;
+            case Op::FrameTimes: {
+                nlohmann::json j = nlohmann::json::array();
+                for (const auto& f : frames_)
+                    j.push_back({{"at_s", f.at_s}, {"ms", f.ms}, {"since_input_s", f.since_input_s}, {"full", f.full}, {"width", f.width}, {"height", f.height}});
+                try {
+                    io::AtomicFile out(s.text);
+                    out.write(j.dump() + "\n");
+                    out.commit();
+                } catch (const std::exception& e) {
+                    set_error(e.what());
+                }
+                break;
+            }
             case Op::MarkMemory:
                 rss_marked_mb_ = resident_mb();
                 spdlog::info("script line {}: resident memory {:.1f} MB", s.line, rss_marked_mb_);
@@ -542,7 +568,11 @@ void Viewer::step_script() {
                     script_failed_ = quit_ = true;
                     return;
                 }
-                spdlog::info("script line {}: expect {} holds", s.line, s.text);
+                if (s.text == "memory-within")
+                    spdlog::info("script line {}: resident memory {:.1f} MB, {:.1f} MB at mark-memory: within {}%", s.line, resident_mb(),
+                                 rss_marked_mb_, s.args[0]);
+                else
+                    spdlog::info("script line {}: expect {} holds", s.line, s.text);
                 break;
             }
             case Op::Quit: quit_ = true; return;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "assets.hpp"
+#include "core/app/camera_path.hpp"
 #include "core/app/describe.hpp"
 #include "core/app/genes.hpp"
 #include "core/app/input.hpp"
@@ -30,13 +31,12 @@ using Clock = std::chrono::steady_clock;
 // While the camera moves (and this long after the last input) frames are
 // drawn at a lower resolution without SSAO; then one full-quality frame.
 inline constexpr double kSettleSeconds = 0.15;
-inline constexpr int kMotionDivisor = 2;          // motion frames at 1/2 of the window's pixels
+// Motion frames: the window's size divided by one of these, chosen to keep
+// a motion frame near the budget (llvmpipe: fragment work falls with the
+// pixels; a GPU stays at 1).
+inline constexpr double kMotionDivisors[] = {1, 1.5, 2, 3, 4, 6};
+inline constexpr double kMotionBudgetMs = 55;  // 15 frames per second with the panels and the swap
 inline constexpr double kScriptIdleTimeout_s = 300;  // a wait-idle that never ends fails the script
-
-struct Keyframe {
-    double scale, offset, azimuth_deg, elevation_deg;
-    plan::FocusSpec focus;
-};
 
 class Viewer {
 public:
@@ -101,6 +101,7 @@ private:
     frame::Frame frame_;
     bool have_frame_ = false, frame_full_ = false, dirty_ = true;
     double frame_ms_ = 0, build_ms_ = 0;
+    int motion_step_ = 2;  // index into kMotionDivisors
     uint64_t spheres_ = 0;
     std::deque<double> frame_times_;  // ms, the last frames drawn
     Clock::time_point last_input_ = Clock::now(), last_tick_ = Clock::now();
@@ -119,7 +120,7 @@ private:
     std::string shot_path_;
     int shot_w_ = 1920, shot_h_ = 1080;
     std::string keyframe_path_ = "scaletrotter-path.json";
-    std::vector<Keyframe> keyframes_;
+    std::vector<app::PathKey> keyframes_;
     bool show_help_ = false, show_overlay_ = true, show_panels_ = true;
     bool slider_active_ = false;
 
@@ -133,6 +134,13 @@ private:
     int drag_left_ = 0;  // drag steps still to move
     app::ScriptStep drag_;
     std::vector<double> scale_history_;
+    struct FrameRecord {
+        double at_s, ms, since_input_s;  // when it ended (since the start), how long it took, how long after the last input it ended
+        bool full;
+        int width, height;
+    };
+    std::vector<FrameRecord> frames_;  // since the last mark
+    Clock::time_point started_ = Clock::now();
     double rss_marked_mb_ = 0;
 };
 

@@ -100,6 +100,10 @@ std::vector<ScriptStep> parse_script(std::string_view text, const std::string& n
                 throw std::invalid_argument(fmt::format("{}: size '{}' is not WIDTHxHEIGHT (16 to 8192)", where, w[2]));
         } else if (c == "mark") {
             s.op = ScriptStep::Op::Mark;
+        } else if (c == "frame-times") {
+            need(2, "frame-times PATH");
+            s.op = ScriptStep::Op::FrameTimes;
+            s.text = w[1];
         } else if (c == "mark-memory") {
             s.op = ScriptStep::Op::MarkMemory;
         } else if (c == "expect") {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <gtest/gtest.h>
 
+#include "core/app/camera_path.hpp"
 #include "core/app/describe.hpp"
 #include "core/app/genes.hpp"
 #include "core/app/input.hpp"
@@ -422,7 +423,9 @@ TEST(Script, ExpectationsSayWhatTheyFound) {
     EXPECT_NE(app::check(s[4], v).find("frame 2"), std::string::npos);
     v.error.clear();
     EXPECT_NE(app::check(s[5], v), "");
-    const auto m = app::parse_script("mark-memory\nexpect memory-within 5%\n", "m");
+    const auto m = app::parse_script("mark-memory\nexpect memory-within 5%\nframe-times out.json\n", "m");
+    EXPECT_EQ(m[2].op, app::ScriptStep::Op::FrameTimes);
+    EXPECT_EQ(m[2].text, "out.json");
     EXPECT_EQ(m[0].op, app::ScriptStep::Op::MarkMemory);
     v.rss_marked_mb = 100;
     v.rss_mb = 104;
@@ -431,4 +434,48 @@ TEST(Script, ExpectationsSayWhatTheyFound) {
     EXPECT_NE(app::check(m[1], v).find("+6.0%"), std::string::npos) << app::check(m[1], v);
     v.rss_marked_mb = 0;
     EXPECT_NE(app::check(m[1], v).find("mark-memory"), std::string::npos);
+}
+
+TEST(CameraPath, KeyframesRoundTripAndTheTourPassesThroughThem) {
+    const Genome& g = mini();
+    std::vector<app::PathKey> keys(3);
+    keys[0] = {0, 0, 0, 0, {"chr7", 0, -1}, -1};
+    keys[1] = {3, 0, 30, 10, {"chr7", 0, -1}, 2};
+    keys[2] = {5, 0.5, 30, 10, {"chr9", 1, 200000}, 6};
+    const auto back = app::parse_path(app::path_to_json(keys), "p.json");
+    ASSERT_EQ(back.size(), 3u);
+    EXPECT_DOUBLE_EQ(back[1].azimuth_deg, 30);
+    EXPECT_EQ(back[2].focus.chromosome, "chr9");
+    EXPECT_EQ(back[2].focus.copy_index, 1);
+    EXPECT_EQ(back[2].focus.bp, 200000);
+    EXPECT_DOUBLE_EQ(back[2].seconds, 6);
+    const scale::ScaleParams p;
+    const app::CameraPath path(g, back, p);
+    auto same_camera = [](const plan::Camera& a, const plan::Camera& b) { return dist(a.eye, b.eye) < 1e-6 * (1 + b.distance_nm); };
+    scale::ScaleParams q0 = p;
+    EXPECT_TRUE(same_camera(path.plan_at(0).camera, plan::build_plan(g, 0, 0, focus_on(g, "chr7"), q0).camera));
+    scale::ScaleParams q2 = p;
+    q2.azimuth_deg = 30;
+    q2.elevation_deg = 10;
+    EXPECT_TRUE(same_camera(path.plan_at(1).camera, plan::build_plan(g, 5, 0.5, focus_on(g, "chr9#1:200000"), q2).camera));
+    // Seconds weigh the segments: the first takes 2 of 8, so u = 0.25 is key 1.
+    EXPECT_NEAR(path.plan_at(0.25).camera_scale, 3, 1e-9);
+    EXPECT_NEAR(path.plan_at(0.125).camera_scale, 1.5, 1e-9);
+    double prev = -1;
+    plan::Vec3d eye = path.plan_at(0.25).camera.eye;
+    double largest = 0;
+    for (int i = 0; i <= 100; ++i) {
+        const auto pl = path.plan_at(i / 100.0);
+        EXPECT_GE(pl.camera_scale, prev - 1e-12);
+        prev = pl.camera_scale;
+        if (i > 25) {
+            largest = std::max(largest, dist(pl.camera.eye, eye) / pl.camera.distance_nm);
+            eye = pl.camera.eye;
+        }
+    }
+    EXPECT_LT(largest, 1.0);  // the flight to the new focus has no jump (a step under one view distance)
+    for (const char* bad : {"[]", R"({"keyframes": []})", R"({"keyframes": [{"scale": 9}]})", R"({"keyframes": [{"focus": 7}]})",
+                            R"({"keyframes": [{"scale": "x"}]})", R"({"keyframes": [{"seconds": -1}]})"})
+        EXPECT_THROW(app::parse_path(bad, "p.json"), std::invalid_argument) << bad;
+    EXPECT_THROW(app::CameraPath(g, app::parse_path(R"({"keyframes": [{"focus": "chrZ"}]})", "p"), p), std::invalid_argument);
 }

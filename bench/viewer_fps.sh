@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The viewer's frame rate while the camera moves, at every level, in a real
+# window under Xvfb (started here): at each level a 40-step orbit drag, then
+# the time from the last input to the end of the full-quality frame.
+# Usage: bench/viewer_fps.sh [BIN] [GENOME OPTIONS...]   (default: the
+# release build on the built-in genome). Prints a table; the raw frame
+# times stay in $OUT (default: a temporary folder).
+set -euo pipefail
+bin=${1:-./build/release/scaletrotter}; shift || true
+out=${OUT:-$(mktemp -d)}; mkdir -p "$out"
+export LP_NUM_THREADS=${LP_NUM_THREADS:-2}
+display=:$(( 500 + RANDOM % 400 ))
+Xvfb "$display" -screen 0 1280x720x24 -nolisten tcp >/dev/null 2>&1 &
+xvfb=$!; trap 'kill $xvfb 2>/dev/null' EXIT
+for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X${display#:}" ] && break; sleep 0.1; done
+script=$out/fps.txt
+{
+  echo "wait-idle"
+  for level in 0 1 2 3 4 5 6 7; do
+    echo "key $level"; echo "wait-idle"; echo "mark"
+    echo "drag left 400 360 880 360 40"
+    echo "wait-idle"; echo "frame-times $out/level_$level.json"
+  done
+} >"$script"
+DISPLAY=$display "$bin" view "$@" --focus chr7 --size 1280x720 --script "$script" >"$out/log.txt" 2>&1
+printf "| level | motion frames | median draw (ms) | median interval (ms) | frames/s | motion resolution | last input -> full frame (ms) |\n| --- | --- | --- | --- | --- | --- | --- |\n"
+for level in 0 1 2 3 4 5 6 7; do
+  jq -r --arg l "$level" '
+    ([.[] | select(.full | not)] ) as $m |
+    ($m | map(.ms) | sort) as $t |
+    (if ($t | length) > 0 then $t[(($t | length) / 2 | floor)] else 0 end) as $med |
+    ([range(1; $m | length) as $i | $m[$i].at_s - $m[$i - 1].at_s] | sort) as $d |
+    (if ($d | length) > 0 then $d[(($d | length) / 2 | floor)] * 1000 else 0 end) as $gap |
+    ([.[] | select(.full)] | last) as $f |
+    "| \($l) | \($m | length) | \($med | . * 10 | round / 10) | \($gap | . * 10 | round / 10) | \(if $gap > 0 then (1000 / $gap | . * 10 | round / 10) else "-" end) | \(if ($m | length) > 0 then "\($m | last | .width)x\($m | last | .height)" else "-" end) | \(if $f then ($f.since_input_s * 1000 | round) else "-" end) |"
+  ' "$out/level_$level.json"
+done
+echo "raw frame times: $out"
