@@ -1,5 +1,7 @@
 // Sphere impostors: one camera-facing quad per instance, large enough to
-// hold the sphere's silhouette; the fragment shader ray-casts the sphere.
+// hold the sphere's silhouette, or (u_points) one point sprite per sphere,
+// the square around its silhouette, for runs whose spheres all fit in a
+// sprite; the fragment shader (sphere.frag, sprite.frag) ray-casts the sphere.
 // Positions are relative to the camera (u_origin) so that precision holds
 // from the whole nucleus down to atoms.
 layout(location = 0) in vec4 a_sphere;   // xyz centre (nm, nucleus frame), w radius
@@ -25,6 +27,9 @@ uniform float u_draw_alpha; // coverage of the whole draw
 uniform bool u_fade_by_parent;  // the end fade counts parents (a_ids.x), not instances
 uniform bool u_by_base;     // nucleotide colouring: the base code in bits 16-23 of a_ids.y (linker DNA)
 uniform vec3 u_base_colours[6];  // A, C, G, T, N, histone protein
+uniform bool u_points;          // this draw: one point per sphere (not instanced), else a quad per instance
+uniform float u_point_limit;    // largest sprite in pixels
+uniform vec2 u_viewport;        // pixels
 
 #include "impostor.glsl"
 
@@ -42,7 +47,7 @@ vec3 colour_for(int mode, uint colour) {
 }
 
 void main() {
-    uint index = u_index + uint(gl_InstanceID);
+    uint index = u_index + uint(u_points ? gl_VertexID : gl_InstanceID);
     uint id = index + u_id_offset;
     vec3 c = (u_view * vec4(a_sphere.xyz - u_origin, 1.0)).xyz;
     float r = a_sphere.w * near_fade_scale(c, a_sphere.w);
@@ -59,10 +64,21 @@ void main() {
     }
     v_colour = vec4(col, alpha);
     v_ids = uvec2(id, u_mask_parent ? a_ids.x : id);
+    bool culled = impostor_culled(c, r, u_near, u_far) || alpha <= 0.0 || r <= 0.0;
+    if (u_points) {
+        // A sphere left out is a one-pixel point off screen (see template.vert).
+        vec2 centre;
+        float sprite = culled ? -1.0 : point_sprite(c, r, u_proj, u_viewport, centre);
+        bool drawn = sprite > 0.0 && sprite <= u_point_limit;
+        gl_PointSize = drawn ? sprite : 1.0;
+        gl_Position = drawn ? vec4(centre, 0.0, 1.0) : vec4(0.0, 0.0, 2.0, 1.0);
+        v_ray = c;  // unused: sprite.frag casts the ray through the pixel
+        return;
+    }
     // A quad (triangle strip) wastes fewer fragments than a triangle: 21% of its area, not 40%.
     const vec2 corners[4] = vec2[4](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(-1.0, 1.0), vec2(1.0, 1.0));
     vec3 p = impostor_corner(c, r, corners[gl_VertexID], u_near);
     v_ray = p;
     gl_Position = u_proj * vec4(p, 1.0);
-    if (impostor_culled(c, r, u_near, u_far) || alpha <= 0.0 || r <= 0.0) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
+    if (culled) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
 }

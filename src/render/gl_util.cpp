@@ -1,4 +1,5 @@
 #include "render/gl_util.hpp"
+#include <algorithm>
 
 #include <fmt/format.h>
 #include <map>
@@ -104,5 +105,12 @@ static GLuint link(GlApi api, const std::string& vertex_file, const std::string&
 Program::Program(GlApi api, const std::string& vertex_file, const std::string& fragment_file)
     : id_(link(api, vertex_file, fragment_file)) {}
 Program::~Program() { glDeleteProgram(id_); }
+
+float point_sprite_limit(float wanted, float smallest) {
+    GLfloat range[2] = {1, 1};
+    glGetFloatv(GL_ALIASED_POINT_SIZE_RANGE, range);
+    const float limit = std::min(wanted, range[1] - 1);
+    return limit < smallest ? 0.0f : limit;
+}
 
 }  // namespace st::render

@@ -42,4 +42,9 @@ private:
 // The text of an embedded shader file ("sphere.vert").
 const std::string& shader_source(const std::string& name);
 
+// The largest point sprite to draw: `wanted` pixels, less where the GL's
+// point size range ends sooner (one pixel of it kept as margin); 0 when the
+// GL's limit is under `smallest` (quads only).
+float point_sprite_limit(float wanted, float smallest);
+
 }  // namespace st::render

@@ -1,35 +1,56 @@
 #include "render/sphere_pass.hpp"
 
 namespace st::render {
+namespace {
 
-SpherePass::SpherePass(GlApi api)
-    : prog_(api, "sphere.vert", "sphere.frag"), scene_(prog_), index_(prog_.uniform("u_index")),
-      id_offset_(prog_.uniform("u_id_offset")), mask_parent_(prog_.uniform("u_mask_parent")),
-      highlight_(prog_.uniform("u_highlight")), highlight_amount_(prog_.uniform("u_highlight_amount")),
-      base_colours_(prog_.uniform("u_base_colours")), draw_alpha_(prog_.uniform("u_draw_alpha")),
-      by_base_(prog_.uniform("u_by_base")), fade_by_parent_(prog_.uniform("u_fade_by_parent")) {
+// As in the template pass: sprites up to this side (pixels), quads above;
+// no sprites where the GL's point size limit is under kMinSpritePx.
+constexpr float kMaxSpritePx = 128;
+constexpr float kMinSpritePx = 8;
+
+}  // namespace
+
+SpherePass::Shading::Shading(GlApi api, const char* fragment)
+    : prog(api, "sphere.vert", fragment), scene(prog), index(prog.uniform("u_index")), id_offset(prog.uniform("u_id_offset")),
+      mask_parent(prog.uniform("u_mask_parent")), highlight(prog.uniform("u_highlight")),
+      highlight_amount(prog.uniform("u_highlight_amount")), base_colours(prog.uniform("u_base_colours")),
+      draw_alpha(prog.uniform("u_draw_alpha")), by_base(prog.uniform("u_by_base")), fade_by_parent(prog.uniform("u_fade_by_parent")),
+      points(prog.uniform("u_points")), point_limit(prog.uniform("u_point_limit")), viewport(prog.uniform("u_viewport")) {}
+
+SpherePass::SpherePass(GlApi api) : quads_(api, "sphere.frag"), sprites_(api, "sprite.frag"), api_(api) {
     glGenVertexArrays(1, &vao_);
+    point_limit_px_ = point_sprite_limit(kMaxSpritePx, kMinSpritePx);
 }
 
 SpherePass::~SpherePass() { glDeleteVertexArrays(1, &vao_); }
 
 uint64_t SpherePass::draw(const frame::View& v, const frame::Layer& l, const frame::Theme& t, GpuCache& gpu, int& draws) {
     uint64_t n = 0;
-    prog_.use();
-    glUniform2ui(highlight_, l.highlight.begin, l.highlight.end);
-    glUniform1f(highlight_amount_, l.highlight_amount);
-    glUniform3fv(base_colours_, 6, &t.bases[0].r);
     glBindVertexArray(vao_);
     constexpr auto stride = static_cast<GLsizei>(sizeof(frame::SphereInstance));
+    const Shading* bound = nullptr;
     for (const frame::SphereDraw& d : l.spheres) {
         if (d.runs.empty()) continue;
         const frame::InstanceBlock& b = *d.block;
-        scene_.set(v, l, t, d.fade);
-        glUniform1i(mask_parent_, d.mask == frame::MaskId::Parent ? 1 : 0);
-        glUniform1f(draw_alpha_, d.alpha);
-        glUniform1i(by_base_, d.by_base ? 1 : 0);
-        glUniform1i(fade_by_parent_, d.fade_by_parent ? 1 : 0);
-        glUniform1ui(id_offset_, d.id_base - b.range.begin);
+        // Both programs get the same uniforms, each when it is first used for this draw.
+        const Shading* set_for = nullptr;
+        auto use = [&](const Shading& sh) {
+            if (bound != &sh) sh.prog.use(), bound = &sh;
+            if (set_for == &sh) return;
+            set_for = &sh;
+            sh.scene.set(v, l, t, d.fade);
+            glUniform2ui(sh.highlight, l.highlight.begin, l.highlight.end);
+            glUniform1f(sh.highlight_amount, l.highlight_amount);
+            glUniform3fv(sh.base_colours, 6, &t.bases[0].r);
+            glUniform1i(sh.mask_parent, d.mask == frame::MaskId::Parent ? 1 : 0);
+            glUniform1f(sh.draw_alpha, d.alpha);
+            glUniform1i(sh.by_base, d.by_base ? 1 : 0);
+            glUniform1i(sh.fade_by_parent, d.fade_by_parent ? 1 : 0);
+            glUniform1ui(sh.id_offset, d.id_base - b.range.begin);
+            glUniform1i(sh.points, &sh == &sprites_ ? 1 : 0);
+            glUniform1f(sh.point_limit, point_limit_px_);
+            glUniform2f(sh.viewport, static_cast<float>(v.width), static_cast<float>(v.height));
+        };
         const GLuint vbo = gpu.buffer(b.key, [&](GLuint) {
             const auto bytes = b.items.size() * sizeof(frame::SphereInstance);
             glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), b.items.data(), GL_STATIC_DRAW);
@@ -38,15 +59,27 @@ uint64_t SpherePass::draw(const frame::View& v, const frame::Layer& l, const fra
         });
         glBindBuffer(GL_ARRAY_BUFFER, vbo);
         glEnableVertexAttribArray(0);
-        glVertexAttribDivisor(0, 1);
         glEnableVertexAttribArray(1);
-        glVertexAttribDivisor(1, 1);
-        for (const Range& run : d.runs) {
+        for (size_t k = 0; k < d.runs.size(); ++k) {
+            const Range& run = d.runs[k];
+            // Sprites where every sphere of the run fits one, quads elsewhere.
+            const bool sprites = point_limit_px_ > 0 && k < d.run_largest_px.size() && d.run_largest_px[k] <= point_limit_px_;
+            const Shading& sh = sprites ? sprites_ : quads_;
+            use(sh);
             const auto offset = static_cast<uintptr_t>(run.begin - b.range.begin) * sizeof(frame::SphereInstance);
             glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offset));
             glVertexAttribIPointer(1, 2, GL_UNSIGNED_INT, stride, reinterpret_cast<const void*>(offset + 16));
-            glUniform1ui(index_, run.begin);
-            glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(run.size()));
+            glUniform1ui(sh.index, run.begin);
+            if (sprites) {
+                if (api_ == GlApi::Desktop33) glEnable(GL_PROGRAM_POINT_SIZE);  // always on in ES
+                glVertexAttribDivisor(0, 0);
+                glVertexAttribDivisor(1, 0);
+                glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(run.size()));
+            } else {
+                glVertexAttribDivisor(0, 1);
+                glVertexAttribDivisor(1, 1);
+                glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(run.size()));
+            }
             n += run.size();
             ++draws;
         }

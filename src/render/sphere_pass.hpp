@@ -1,5 +1,7 @@
-// The sphere pass (sphere.vert + sphere.frag): instanced impostors of one
-// layer's sphere draws into its G-buffer.
+// The sphere pass (sphere.vert + sphere.frag or sprite.frag): impostors of
+// one layer's sphere draws into its G-buffer: a point sprite per sphere for
+// the runs whose spheres all fit one (the frame's run_largest_px), an
+// instanced quad per sphere for the rest.
 #pragma once
 
 #include "core/frame/frame.hpp"
@@ -17,10 +19,19 @@ public:
     uint64_t draw(const frame::View& v, const frame::Layer& l, const frame::Theme& t, GpuCache& gpu, int& draws);
 
 private:
-    Program prog_;
-    SceneUniforms scene_;
-    GLint index_, id_offset_, mask_parent_, highlight_, highlight_amount_, base_colours_, draw_alpha_, by_base_, fade_by_parent_;
+    // sphere.vert with quads (sphere.frag) or point sprites (sprite.frag):
+    // separate programs, as in the template pass.
+    struct Shading {
+        Shading(GlApi api, const char* fragment);
+        Program prog;
+        SceneUniforms scene;
+        GLint index, id_offset, mask_parent, highlight, highlight_amount, base_colours, draw_alpha, by_base, fade_by_parent, points,
+            point_limit, viewport;
+    };
+    Shading quads_, sprites_;
     GLuint vao_ = 0;
+    float point_limit_px_ = 0;  // largest point sprite drawn (0: quads only)
+    GlApi api_;
 };
 
 }  // namespace st::render

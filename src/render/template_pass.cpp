@@ -61,10 +61,7 @@ TemplatePass::TemplatePass(GlApi api) : quads_(api, "sphere.frag"), sprites_(api
     glGenVertexArrays(1, &vao_);
     glGenBuffers(1, &instances_);
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture_);
-    GLfloat range[2] = {1, 1};
-    glGetFloatv(GL_ALIASED_POINT_SIZE_RANGE, range);
-    point_limit_px_ = std::min(kMaxSpritePx, range[1] - 1);
-    if (point_limit_px_ < kMinSpritePx) point_limit_px_ = 0;  // sprites too small to be worth it: quads only
+    point_limit_px_ = point_sprite_limit(kMaxSpritePx, kMinSpritePx);
 }
 
 TemplatePass::~TemplatePass() {

@@ -184,7 +184,7 @@ void add_sphere_layer(const Genome& g, const plan::Layer& pl, bool by_loci, cons
         const uint64_t key = cache_key({gk, static_cast<uint64_t>(pl.instances), scope.begin, scope.end, by_loci ? 1u : 0u});
         SphereDraw d;
         d.block = cache.get<InstanceBlock>(key, [&] { return make_block(g, pl.instances, scope, by_loci, key); });
-        d.runs = visible_runs(g, pl.instances, scope, fr);
+        d.runs = visible_runs(g, pl.instances, scope, fr, &d.run_largest_px);
         d.id_base = scope.begin;
         d.mask = pl.mask_by_parent ? MaskId::Parent : MaskId::Self;
         d.fade = {scope, static_cast<float>(pl.fade_ends)};

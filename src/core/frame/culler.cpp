@@ -1,5 +1,6 @@
 #include "core/frame/culler.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -51,18 +52,26 @@ double Frustum::axis_px(Vec3 c, double sphere) const {
     return d > sphere ? 2 * std::tan(std::asin(sphere / d)) * px_per_tan_ : std::numeric_limits<double>::infinity();
 }
 
-std::vector<Range> visible_runs(const Genome& g, LevelId l, Range r, const Frustum& f) {
+std::vector<Range> visible_runs(const Genome& g, LevelId l, Range r, const Frustum& f, std::vector<float>* largest_px) {
     std::vector<Range> runs;
+    if (largest_px) largest_px->clear();
     if (r.size() == 0) return runs;
-    auto add = [&](uint32_t a, uint32_t b) {
+    auto add = [&](uint32_t a, uint32_t b, double px) {
         if (a >= b) return;
-        if (!runs.empty() && runs.back().end == a) runs.back().end = b;
-        else runs.push_back({a, b});
+        const auto bound = static_cast<float>(std::min(px, 1e30));
+        if (!runs.empty() && runs.back().end == a) {
+            runs.back().end = b;
+            if (largest_px) largest_px->back() = std::max(largest_px->back(), bound);
+        } else {
+            runs.push_back({a, b});
+            if (largest_px) largest_px->push_back(bound);
+        }
     };
     if (l == LevelId::Chromosome) {
         const Level& lv = g.levels[0];
         for (uint32_t i = r.begin; i < r.end; ++i)
-            if (f.intersects(lv.pos[i], lv.radius_of(i))) add(i, i + 1);
+            if (f.intersects(lv.pos[i], lv.radius_of(i)))
+                add(i, i + 1, largest_px ? f.largest_px(lv.pos[i], lv.radius_of(i), lv.radius_of(i)) : 0);
         return runs;
     }
     const auto up = static_cast<LevelId>(static_cast<int>(l) - 1);
@@ -74,7 +83,15 @@ std::vector<Range> visible_runs(const Genome& g, LevelId l, Range r, const Frust
         const uint32_t a = std::max(kids.begin, r.begin), b = std::min(kids.end, r.end);
         const Vec3 c = bounds.centre.empty() ? ul.pos[p] : bounds.centre[p];
         const double rad = bounds.radius.empty() ? ul.radius_of(p) : bounds.radius[p];
-        if (f.intersects(c, rad)) add(a, b);
+        if (!f.intersects(c, rad)) continue;
+        double px = 0;
+        if (largest_px) {
+            float biggest = lv.uniform_radius;
+            if (!lv.radius.empty())
+                for (uint32_t k = a; k < b; ++k) biggest = std::max(biggest, lv.radius[k]);
+            px = f.largest_px(c, rad, biggest);
+        }
+        add(a, b, px);
     }
     return runs;
 }

@@ -36,7 +36,10 @@ private:
 
 // Runs of elements of level l inside scope r whose parent's bounding sphere
 // (g.bounds of the coarser level; the chromosome level tests each element)
-// meets the frustum. Consecutive visible parents merge into one run.
-std::vector<Range> visible_runs(const Genome& g, LevelId l, Range r, const Frustum& f);
+// meets the frustum. Consecutive visible parents merge into one run. With
+// `largest_px`, per run a bound on the size on screen of each of its
+// spheres (Frustum::largest_px over its parents' bounding spheres), so that
+// a renderer can draw a run as point sprites when they all fit.
+std::vector<Range> visible_runs(const Genome& g, LevelId l, Range r, const Frustum& f, std::vector<float>* largest_px = nullptr);
 
 }  // namespace st::frame

@@ -124,6 +124,7 @@ struct Fade {
 struct SphereDraw {
     std::shared_ptr<const InstanceBlock> block;
     std::vector<Range> runs;  // global ids, inside block->range, after culling
+    std::vector<float> run_largest_px;  // per run: a bound on its spheres' size on screen (pixels); empty: unknown
     uint32_t id_base = 0;     // id written for block item 0 (block->range.begin for genome levels)
     MaskId mask = MaskId::Parent;
     Fade fade;                // in the block's index space

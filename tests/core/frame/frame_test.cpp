@@ -133,6 +133,33 @@ TEST(Culler, LargestOnScreenBoundsEverySphereInside) {
     EXPECT_TRUE(std::isinf(f.largest_px({0, 0, -5}, 6, 1)));  // may reach the eye
 }
 
+TEST(Culler, EachRunsSizeBoundHoldsForEverySphereInIt) {
+    // The renderer draws a run as point sprites when its bound fits one: the
+    // bound (from the parents' bounding spheres) must hold for each sphere.
+    const Genome& g = mini();
+    const plan::Focus focus = plan::resolve_focus(g, plan::parse_focus("chr7"), {});
+    for (double s : {1.0, 2.0, 3.0, 4.0}) {
+        const auto p = plan::build_plan(g, s, 0, focus, {});
+        const frame::Frustum f(frame::make_view(p.camera, {320, 180}));
+        const LevelId l = s < 3 ? LevelId::Fiber : LevelId::Nucleosome;
+        const Range scope{0, static_cast<uint32_t>(g.level(l).size())};
+        std::vector<float> bound;
+        const auto runs = frame::visible_runs(g, l, scope, f, &bound);
+        ASSERT_EQ(runs.size(), bound.size());
+        ASSERT_FALSE(runs.empty());
+        size_t small = 0;
+        for (size_t k = 0; k < runs.size(); ++k) {
+            for (uint32_t i = runs[k].begin; i < runs[k].end; i += 7) {
+                const double r = g.level(l).radius_of(i);
+                EXPECT_LE(f.largest_px(g.level(l).pos[i], r, r), bound[k] * (1 + 1e-6)) << "scale " << s << " run " << k;
+            }
+            small += bound[k] < 128;
+        }
+        EXPECT_GT(small, 0u) << "scale " << s;  // not every bound infinite: most runs can be sprites
+    }
+    EXPECT_TRUE(frame::visible_runs(g, LevelId::Fiber, {0, 0}, frame::Frustum(simple_view()), nullptr).empty());
+}
+
 TEST(Culler, FlatArraysGiveTheSameAnswers) {
     const frame::Frustum f(simple_view());
     const std::vector<Vec3> c = {{0, 0, -100}, {0, 0, 100}, {400, 0, -500}, {600, 0, -500}};
