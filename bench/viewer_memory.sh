@@ -37,6 +37,7 @@ echo "one cycle: ${one} s (with start-up); $cycles cycles, memory marked after $
 {
   for i in $(seq "$cycles"); do
     cycle "${genes[$(( i % ${#genes[@]} ))]}"
+    echo "log-memory"
     [ "$i" = "$first" ] && echo "mark-memory"
   done
   echo "expect memory-within 5%"

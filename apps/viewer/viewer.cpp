@@ -558,9 +558,14 @@ void Viewer::step_script() {
                 break;
             }
             case Op::MarkMemory:
-                rss_marked_mb_ = resident_mb();
-                spdlog::info("script line {}: resident memory {:.1f} MB", s.line, rss_marked_mb_);
+            case Op::LogMemory: {
+                const double rss = resident_mb();
+                if (s.op == Op::MarkMemory) rss_marked_mb_ = rss;
+                spdlog::info("script line {}: resident memory {:.1f} MB (frame cache {:.1f} MB in {} entries, GPU {:.1f} MB)", s.line, rss,
+                             cache_ ? static_cast<double>(cache_->bytes()) / (1 << 20) : 0.0, cache_ ? cache_->entries() : 0,
+                             renderer_ ? static_cast<double>(renderer_->gpu_stats().bytes) / (1 << 20) : 0.0);
                 break;
+            }
             case Op::Expect: {
                 const std::string fail = app::check(s, view_state());
                 if (!fail.empty()) {

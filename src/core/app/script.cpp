@@ -106,6 +106,8 @@ std::vector<ScriptStep> parse_script(std::string_view text, const std::string& n
             s.text = w[1];
         } else if (c == "mark-memory") {
             s.op = ScriptStep::Op::MarkMemory;
+        } else if (c == "log-memory") {
+            s.op = ScriptStep::Op::LogMemory;
         } else if (c == "expect") {
             need(2, "expect focus|level|scale|scale-rising|scale-falling|error|no-error|genome ...");
             s.op = ScriptStep::Op::Expect;

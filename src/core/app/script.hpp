@@ -12,6 +12,7 @@
 //   screenshot PATH [WxH]           PNG of the view (WxH: re-rendered offscreen)
 //   mark                            start of the scale history for "expect scale-rising"
 //   mark-memory                     remember the resident memory now
+//   log-memory                      print the resident memory and the caches' sizes
 //   frame-times PATH                the frames drawn since the last mark, as JSON (benchmarks)
 //   expect focus CHROM[:POS[~TOL]]  e.g. chr17:7.66Mb~0.2Mb
 //   expect level NAME | expect scale < X | expect scale > X
@@ -34,7 +35,7 @@
 namespace st::app {
 
 struct ScriptStep {
-    enum class Op { Wheel, Move, Click, Drag, Key, Type, Search, Open, Wait, WaitIdle, Screenshot, Mark, MarkMemory, FrameTimes, Expect, Quit };
+    enum class Op { Wheel, Move, Click, Drag, Key, Type, Search, Open, Wait, WaitIdle, Screenshot, Mark, MarkMemory, LogMemory, FrameTimes, Expect, Quit };
     Op op = Op::Quit;
     int line = 0;
     double x = 0, y = 0, x1 = 0, y1 = 0;  // positions; Wheel: x = notches; Wait: x = seconds
