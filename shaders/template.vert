@@ -20,6 +20,7 @@ uniform int u_mask_mode;      // 0: the nucleosome, 1: the sphere's nucleotide
 uniform uint u_items;         // spheres per nucleosome in this template
 uniform uint u_parent_items;  // spheres per nucleosome of the nucleotide layer (for mask mode 1)
 uniform uint u_parent_nucleotides;  // nucleotides of the template (its chain cores follow them)
+uniform uint u_id_base;       // id of item 0 of the scope's first nucleosome
 uniform vec3 u_histone_colours[4];  // protein chains by index mod 4
 uniform float u_histone_alpha;      // coverage of the histone spheres
 uniform int u_colouring;      // 0 single, 1 chromosome, 2 nucleotide, 3 element
@@ -28,7 +29,7 @@ uniform float u_colour_mix;
 uniform vec3 u_single;
 uniform vec3 u_palette[128];     // 2 per chromosome: its colour, its alternate-locus shade
 uniform vec3 u_base_colours[6];  // A, C, G, T, N, histone protein
-uniform vec3 u_element_colours[6];  // C, N, O, P, S, other
+uniform vec3 u_element_colours[7];  // C, N, O, P, S, other, the DNA's atoms averaged (nucleotides standing in for atoms)
 uniform uvec2 u_scope;        // nucleosome range of the layer (end fade, local ids)
 uniform float u_fade;         // nucleosomes over which each end fades
 uniform float u_radius_scale;
@@ -49,7 +50,7 @@ flat out uvec2 v_ids;
 vec3 colour_for(int mode, uint chrom, int element, int base) {
     if (mode == 1) return u_palette[chrom % 128u];
     if (mode == 2) return u_base_colours[clamp(base, 0, 5)];
-    if (mode == 3) return u_element_colours[clamp(element, 0, 5)];
+    if (mode == 3) return u_element_colours[clamp(element, 0, 6)];
     return u_single;
 }
 
@@ -85,7 +86,7 @@ void main() {
     if (a_ids.x >= u_highlight.x && a_ids.x < u_highlight.y) col = mix(col, vec3(1.0), u_highlight_amount);
     v_colour = vec4(col, alpha);
     uint local_nuc = a_ids.x - u_scope.x;
-    uint own = local_nuc * u_items + uint(item);
+    uint own = u_id_base + local_nuc * u_items + uint(item);
     // The mask id of an atom: its nucleotide, or its chain's core, in the nucleotide layer.
     uint nucleotide = local_nuc * u_parent_items + (protein ? u_parent_nucleotides + uint(chain) : uint(t1.y + 0.5));
     v_ids = uvec2(own, u_mask_mode == 1 ? nucleotide : a_ids.x);

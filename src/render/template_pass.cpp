@@ -55,7 +55,7 @@ TemplatePass::Shading::Shading(GlApi api, const char* fragment)
       element_colours(prog.uniform("u_element_colours")), histone_colours(prog.uniform("u_histone_colours")),
       histone_alpha(prog.uniform("u_histone_alpha")), parent_nucleotides(prog.uniform("u_parent_nucleotides")),
       points(prog.uniform("u_points")), point_limit(prog.uniform("u_point_limit")), viewport(prog.uniform("u_viewport")),
-      highlight(prog.uniform("u_highlight")), highlight_amount(prog.uniform("u_highlight_amount")) {}
+      highlight(prog.uniform("u_highlight")), highlight_amount(prog.uniform("u_highlight_amount")), id_base(prog.uniform("u_id_base")) {}
 
 TemplatePass::TemplatePass(GlApi api) : quads_(api, "sphere.frag"), sprites_(api, "sprite.frag"), api_(api) {
     glGenVertexArrays(1, &vao_);
@@ -94,7 +94,8 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
             sh.prog.use();
             sh.scene.set(v, l, t, d.fade);
             glUniform3fv(sh.base_colours, 6, &t.bases[0].r);
-            glUniform3fv(sh.element_colours, 6, &t.elements[0].r);
+            glUniform3fv(sh.element_colours, static_cast<GLsizei>(t.elements.size()), &t.elements[0].r);
+            glUniform1ui(sh.id_base, d.id_base);
             glUniform3fv(sh.histone_colours, 4, &t.histones[0].r);
             glUniform1f(sh.histone_alpha, d.histone_alpha);
             glUniform1ui(sh.parent_nucleotides, tt.nucleotide_count);

@@ -96,7 +96,7 @@ TemplateTables make_tables(const molecule::NucleosomeTemplate& t, uint64_t key) 
     auto code = [](char b) { return static_cast<float>(molecule::base_code(b)); };
     for (size_t i = 0; i < t.nucleotides.size(); ++i) {
         const auto& n = t.nucleotides[i];
-        tt.nucleotides.push_back({n.pos.x, n.pos.y, n.pos.z, n.radius, 0.f, static_cast<float>(i), code(n.base), 0.f});
+        tt.nucleotides.push_back({n.pos.x, n.pos.y, n.pos.z, n.radius, static_cast<float>(kDnaMeanColour), static_cast<float>(i), code(n.base), 0.f});
         tt.nucleotide_strand.push_back(n.strand);
         if (n.strand == 0) tt.first_strand = static_cast<uint32_t>(i + 1);
     }
@@ -276,33 +276,42 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
     // Nearest first (largest on screen), so that the renderer's quads for
     // spheres too large for a point sprite take a prefix of the instances,
     // and its quads for spheres too small for sprites to pay a suffix.
-    const double largest = d.atoms ? tables->largest_atom : tables->largest_nucleotide;
-    const double median = d.atoms ? tables->median_atom : tables->median_nucleotide;
     struct Seen {
-        float largest, typical;
+        float typical;  // the median atom's (or nucleotide's) size on screen
         uint32_t i;
     };
     std::vector<Seen> seen;
+    const double median = d.atoms ? tables->median_atom : tables->median_nucleotide;
     for (uint32_t i = r.begin; i < r.end; ++i)
-        if (fr.intersects(pos[i], tables->radius))
-            seen.push_back({static_cast<float>(std::min(1e30, fr.largest_px(pos[i], tables->radius, largest))),
-                            static_cast<float>(std::min(1e30, fr.axis_px(pos[i], median))), i});
-    // Both sizes fall with the distance: sorting by one sorts the other.
+        if (fr.intersects(pos[i], tables->radius)) seen.push_back({static_cast<float>(std::min(1e30, fr.axis_px(pos[i], median))), i});
     std::stable_sort(seen.begin(), seen.end(), [](const Seen& x, const Seen& y) { return x.typical > y.typical; });
-    for (const Seen& v : seen) {
-        const uint32_t i = v.i;
-        NucleosomeInstance n{};
-        n.pos[0] = pos[i].x, n.pos[1] = pos[i].y, n.pos[2] = pos[i].z;
-        std::copy(strand->rotations[i - r.begin].begin(), strand->rotations[i - r.begin].end(), n.rot);
-        n.nucleosome = i;
-        n.colour = palette_index(g, LevelId::Nucleosome, i, by_loci);
-        d.visible.push_back(n);
-        d.largest_px.push_back(v.largest);
-        d.typical_px.push_back(v.typical);
-    }
-    // Rounding must not undo the order the renderer's spans rely on: raise
-    // a bound to the one after it where needed (still a bound).
-    for (size_t k = d.largest_px.size(); k-- > 1;) d.largest_px[k - 1] = std::max(d.largest_px[k - 1], d.largest_px[k]);
+    // Atoms under --atom-lod pixels on screen: their nucleosome is drawn from
+    // the nucleotide table instead (one sphere per nucleotide, in the DNA's
+    // averaged element colour; 300 spheres for 12,000), the suffix of the list.
+    size_t atoms_end = seen.size();
+    const auto lod_px = static_cast<float>(p.atom_lod_px);
+    if (d.atoms)
+        atoms_end = static_cast<size_t>(std::find_if(seen.begin(), seen.end(), [&](const Seen& v) { return v.typical < lod_px; }) - seen.begin());
+    auto fill = [&](TemplateDraw& t, size_t from, size_t to) {
+        const double largest = t.atoms ? tables->largest_atom : tables->largest_nucleotide;
+        const double typical = t.atoms ? tables->median_atom : tables->median_nucleotide;
+        for (size_t k = from; k < to; ++k) {
+            const uint32_t i = seen[k].i;
+            NucleosomeInstance n{};
+            n.pos[0] = pos[i].x, n.pos[1] = pos[i].y, n.pos[2] = pos[i].z;
+            std::copy(strand->rotations[i - r.begin].begin(), strand->rotations[i - r.begin].end(), n.rot);
+            n.nucleosome = i;
+            n.colour = palette_index(g, LevelId::Nucleosome, i, by_loci);
+            t.visible.push_back(n);
+            t.largest_px.push_back(static_cast<float>(std::min(1e30, fr.largest_px(pos[i], tables->radius, largest))));
+            t.typical_px.push_back(static_cast<float>(std::min(1e30, fr.axis_px(pos[i], typical))));
+        }
+        // Rounding must not undo the order the renderer's spans rely on: raise
+        // a bound to the one after it where needed (still a bound).
+        for (size_t k = t.largest_px.size(); k-- > 1;) t.largest_px[k - 1] = std::max(t.largest_px[k - 1], t.largest_px[k]);
+    };
+    TemplateDraw lod = d;  // before d's instances: the same tables, strand, mask and fade
+    fill(d, 0, atoms_end);
     PickEntry e;
     e.kind = PickEntry::Kind::TemplateItem;
     e.first_id = 0;
@@ -316,6 +325,21 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
     picks.push_back(e);
     const uint32_t links_first = e.count;
     l.templates.push_back(std::move(d));
+    uint32_t next_id = links_first + (pl.links ? static_cast<uint32_t>(strand->links.items.size()) : 0u);
+    if (atoms_end < seen.size()) {
+        lod.atoms = false;
+        lod.items = nucleotide_items;
+        lod.id_base = next_id;
+        fill(lod, atoms_end, seen.size());
+        PickEntry le = picks.back();
+        le.first_id = next_id;
+        le.items = lod.items;
+        le.count = r.size() * lod.items;
+        le.atoms = false;
+        picks.push_back(le);
+        next_id += le.count;
+        l.templates.push_back(std::move(lod));
+    }
     if (pl.links && !strand->links.items.empty()) {
         // Linker DNA: spheres after the template's ids, masked by the nucleosome they leave.
         SphereDraw s;
@@ -386,6 +410,19 @@ Frame build_frame(const Genome& g, const plan::RenderPlan& plan, const scale::Sc
     const uint64_t gk = genome_key(g);
     f.view = make_view(onto_nucleotide(g, plan, params, assets, gk, cache), viewport);
     f.theme = make_theme(g);
+    if (assets.nucleosome_template) {
+        // What a nucleotide standing in for its sub-pixel atoms looks like: its atoms' colours averaged.
+        const auto tables = tables_for(assets, cache);
+        Rgb sum;
+        for (uint32_t k = 0; k < tables->dna_atoms; ++k) {
+            const Rgb& c = f.theme.elements[static_cast<size_t>(tables->atoms[k].colour)];
+            sum.r += c.r, sum.g += c.g, sum.b += c.b;
+        }
+        if (tables->dna_atoms > 0) {
+            const auto n = static_cast<float>(tables->dna_atoms);
+            f.theme.elements[kDnaMeanColour] = {sum.r / n, sum.g / n, sum.b / n};
+        }
+    }
     f.notes = plan.notes;
     const Frustum frustum(f.view);
     std::vector<int> index_of(plan.layers.size(), -1);  // plan layer -> frame layer

@@ -74,7 +74,8 @@ Theme make_theme(const Genome& g) {
                    {1.00f, 0.05f, 0.05f},    // O
                    {1.00f, 0.50f, 0.00f},    // P
                    {1.00f, 0.78f, 0.19f},    // S
-                   {0.90f, 0.40f, 0.70f}}};  // other
+                   {0.90f, 0.40f, 0.70f},    // other
+                   {0.56f, 0.56f, 0.56f}}};  // the DNA atoms averaged: set from the template by build_frame
     // Muted, so that the protein reads apart from the DNA's element colours.
     t.histones = {{{0.62f, 0.66f, 0.78f},    // H3
                    {0.64f, 0.74f, 0.64f},    // H4

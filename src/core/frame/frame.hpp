@@ -134,10 +134,14 @@ struct SphereDraw {
 };
 
 // Every template sphere (nucleotides or atoms) at each visible nucleosome.
+inline constexpr int kDnaMeanColour = 6;  // Theme::elements index of the nucleotides' averaged atom colour
+
 struct TemplateDraw {
     std::shared_ptr<const TemplateTables> tables;
     std::shared_ptr<const StrandData> strand;
-    bool atoms = false;
+    bool atoms = false;  // the atom table; false: the nucleotide table (a nucleotide layer, or an atom layer's far
+                         // nucleosomes, whose atoms would be sub-pixel: their nucleotides stand in, in element colours)
+    uint32_t id_base = 0;  // id of item 0 of the scope's first nucleosome
     uint32_t items = 0;  // spheres per nucleosome (nucleotides [and cores], DNA atoms [and histone atoms])
     uint32_t parent_items = 0;  // atoms: spheres per nucleosome of the nucleotide layer they are masked by
     float histone_alpha = 0;    // coverage of the histone spheres (--histones; 0: not drawn)
@@ -155,7 +159,8 @@ struct Theme {
     std::vector<Rgb> palette;        // 2 per chromosome index c (copies resolved): 2c its colour, 2c+1 its
                                      // alternate-locus shade (colour by loci)
     std::array<Rgb, 6> bases{};      // A, C, G, T, N, histone protein
-    std::array<Rgb, 6> elements{};   // C, N, O, P, S, other
+    std::array<Rgb, 7> elements{};   // C, N, O, P, S, other; [kDnaMeanColour]: the template's DNA atoms averaged
+                                     // (a nucleotide standing in for its sub-pixel atoms)
     std::array<Rgb, 4> histones{};   // protein chains by index mod 4 (1AOI: H3, H4, H2A, H2B), muted
     Rgb outline;
     Rgb background{1, 1, 1};

@@ -25,6 +25,8 @@ const std::vector<ParamSpec>& param_specs() {
          &ScaleParams::loci_colouring, 0, 1},
         {"near-fade", "nothing nearer the camera than this fraction of the focus distance; grows back over half as much again",
          &ScaleParams::near_fade, 0, 0.6},
+        {"atom-lod", "atoms smaller than this on screen (pixels) are drawn as their nucleotides (0: always atoms)", &ScaleParams::atom_lod_px,
+         0, 16},
         {"fov", "vertical field of view, degrees", &ScaleParams::fov_deg, 5, 120},
         {"azimuth", "orbit around the focus about the vertical, degrees (0: the clear line of sight)", &ScaleParams::azimuth_deg, -360, 360},
         {"elevation", "orbit around the focus upward, degrees", &ScaleParams::elevation_deg, -89, 89},

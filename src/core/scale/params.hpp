@@ -34,6 +34,10 @@ struct ScaleParams {
     // that distance (from the chromosome level on).
     // Depth cues only, not a section: the focus and what surrounds it stay.
     double near_fade = 0.4;
+    // Level of detail at the atom levels: a nucleosome whose median atom is
+    // smaller than this on screen (pixels) is drawn as its nucleotides in
+    // the DNA's averaged element colour (its atoms would be sub-pixel).
+    double atom_lod_px = 0.5;
     // Camera: vertical field of view; an orbit around the focus from its
     // clear line of sight (degrees about the vertical, and up).
     double fov_deg = 40, azimuth_deg = 0, elevation_deg = 0;

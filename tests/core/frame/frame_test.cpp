@@ -504,6 +504,50 @@ TEST(Frame, JsonSaysWhatIsDrawn) {
     EXPECT_NE(s.find("\"linker\""), std::string::npos);
 }
 
+TEST(Frame, FarNucleosomesOfTheAtomLayerAreDrawnAsTheirNucleotides) {
+    // Atoms under --atom-lod pixels: the nucleosome is drawn from the
+    // nucleotide table (its ids after the atom draw's, picked as
+    // nucleotides), in the DNA's averaged element colour; the near ones keep
+    // their atoms. At the default half pixel none of the mini genome's at
+    // 1280x720; at the viewer's motion setting (3 px at 213x120) most.
+    Journey j;
+    const Genome& g = mini();
+    const frame::Frame big = j.at(7.0, {1280, 720});
+    ASSERT_EQ(big.layers.back().templates.size(), 1u);
+    j.p.atom_lod_px = 3;
+    const frame::Frame f = j.at(7.0, {213, 120});
+    const frame::Layer& l = f.layers.back();
+    ASSERT_EQ(l.templates.size(), 2u);
+    const frame::TemplateDraw &atoms = l.templates[0], &lod = l.templates[1];
+    EXPECT_TRUE(atoms.atoms);
+    EXPECT_FALSE(lod.atoms);
+    ASSERT_FALSE(atoms.visible.empty());  // the focus nucleosome keeps its atoms
+    ASSERT_FALSE(lod.visible.empty());
+    EXPECT_GT(lod.visible.size(), atoms.visible.size());
+    EXPECT_EQ(big.layers.back().templates[0].visible.size(), atoms.visible.size() + lod.visible.size());
+    const frame::Frustum fr(f.view);
+    const float median_atom = atoms.tables->median_atom;
+    for (const auto& n : atoms.visible) EXPECT_GE(fr.axis_px({n.pos[0], n.pos[1], n.pos[2]}, median_atom), 3 * (1 - 1e-6));
+    for (const auto& n : lod.visible) EXPECT_LT(fr.axis_px({n.pos[0], n.pos[1], n.pos[2]}, median_atom), 3);
+    EXPECT_EQ(lod.items, atoms.tables->nucleotide_count + atoms.tables->cores);
+    EXPECT_GE(lod.id_base, atoms.id_base + atoms.fade.scope.size() * atoms.items);
+    EXPECT_EQ(lod.mask, atoms.mask);
+    ASSERT_EQ(lod.typical_px.size(), lod.visible.size());
+    EXPECT_TRUE(std::is_sorted(lod.largest_px.rbegin(), lod.largest_px.rend()));
+    // A LOD id resolves to a nucleotide of its nucleosome.
+    const uint32_t nuc = lod.visible.front().nucleosome;
+    const uint32_t id = lod.id_base + (nuc - lod.fade.scope.begin) * lod.items + 3;
+    const PickResult p = frame::resolve_pick(g, f, ids_for(f, f.layers.size() - 1, id, 0));
+    EXPECT_EQ(p.what, PickResult::What::Nucleotide);
+    EXPECT_EQ(p.element, nuc);
+    EXPECT_EQ(p.nucleotide, 3u);
+    // The stand-in colour is the DNA atoms' average: between the element colours.
+    const frame::Rgb m = f.theme.elements[frame::kDnaMeanColour];
+    EXPECT_GT(m.r, 0.4f);
+    EXPECT_LT(m.b, 0.6f);
+    EXPECT_GT(m.b, 0.1f);
+}
+
 TEST(Frame, TemplateInstancesLargestOnScreenFirst) {
     // The renderer draws point sprites for spheres under its point-size limit
     // and quads for the rest, from a prefix of the instances: the frame lists
