@@ -16,6 +16,9 @@
 #include <cstdio>
 #include <ctime>
 #include <unistd.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
@@ -253,7 +256,9 @@ void Viewer::render_view(bool full) {
     const auto t0 = Clock::now();
     plan::RenderPlan p = nav_->plan(*genome_, params_);
     if (hover_target_) app::Navigator::highlight(p, *genome_, *hover_target_, kHoverHighlight);
-    frame_ = frame::build_frame(*genome_, p, params_, assets_->get(), {w, h}, *cache_);
+    scale::ScaleParams q = params_;
+    if (!full) q.atom_lod_px = std::max(q.atom_lod_px, kMotionAtomLodPx);  // motion: fewer atoms
+    frame_ = frame::build_frame(*genome_, p, q, assets_->get(), {w, h}, *cache_);
     const auto t1 = Clock::now();
     if (!full)
         for (auto& l : frame_.layers) l.ao.enabled = false;  // motion: no SSAO
@@ -278,7 +283,14 @@ void Viewer::render_view(bool full) {
     scale_history_.push_back(p.scale);
     frames_.push_back({std::chrono::duration<double>(t2 - started_).count(), frame_ms_, std::chrono::duration<double>(t2 - last_input_).count(),
                        full, w, h});
-    if (full) cursor_moved_ = true;  // what is under the cursor may have changed (only full frames: no ping-pong with motion frames)
+    if (full) {
+        cursor_moved_ = true;  // what is under the cursor may have changed (only full frames: no ping-pong with motion frames)
+#if defined(__GLIBC__)
+        // The motion frames' render targets change size with the budget: hand
+        // the freed memory back once the view has settled (glibc keeps it).
+        malloc_trim(0);
+#endif
+    }
 }
 
 frame::PickResult Viewer::pick_at(double x, double y) {

@@ -36,6 +36,7 @@ inline constexpr double kSettleSeconds = 0.15;
 // pixels; a GPU stays at 1).
 inline constexpr double kMotionDivisors[] = {1, 1.5, 2, 3, 4, 6};
 inline constexpr double kMotionBudgetMs = 55;  // 15 frames per second with the panels and the swap
+inline constexpr double kMotionAtomLodPx = 3;  // motion frames: nucleosomes whose atoms are under 3 px drawn as nucleotides
 inline constexpr double kScriptIdleTimeout_s = 300;  // a wait-idle that never ends fails the script
 
 class Viewer {
