@@ -9,10 +9,8 @@ set -euo pipefail
 bin=${1:-./build/release/scaletrotter}; shift || true
 out=${OUT:-$(mktemp -d)}; mkdir -p "$out"
 export LP_NUM_THREADS=${LP_NUM_THREADS:-2}
-display=:$(( 500 + RANDOM % 400 ))
-Xvfb "$display" -screen 0 1280x720x24 -nolisten tcp >/dev/null 2>&1 &
-xvfb=$!; trap 'kill $xvfb 2>/dev/null' EXIT
-for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X${display#:}" ] && break; sleep 0.1; done
+. "$(dirname "$0")/../scripts/xvfb.sh"
+start_xvfb
 script=$out/fps.txt
 {
   echo "wait-idle"
@@ -22,7 +20,7 @@ script=$out/fps.txt
     echo "wait-idle"; echo "frame-times $out/level_$level.json"
   done
 } >"$script"
-DISPLAY=$display "$bin" view "$@" --focus chr7 --size 1280x720 --script "$script" >"$out/log.txt" 2>&1
+"$bin" view "$@" --focus chr7 --size 1280x720 --script "$script" >"$out/log.txt" 2>&1
 printf "| level | motion frames | median draw (ms) | median interval (ms) | frames/s | motion resolution | last input -> full frame (ms) |\n| --- | --- | --- | --- | --- | --- | --- |\n"
 for level in 0 1 2 3 4 5 6 7; do
   jq -r --arg l "$level" '

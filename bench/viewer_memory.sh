@@ -9,10 +9,8 @@ set -euo pipefail
 bin=${1:-./build/release/scaletrotter}; minutes=${2:-10}; shift 2 || shift $# || true
 out=${OUT:-$(mktemp -d)}; mkdir -p "$out"
 export LP_NUM_THREADS=${LP_NUM_THREADS:-2}
-display=:$(( 500 + RANDOM % 400 ))
-Xvfb "$display" -screen 0 1280x720x24 -nolisten tcp >/dev/null 2>&1 &
-xvfb=$!; trap 'kill $xvfb 2>/dev/null' EXIT
-for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X${display#:}" ] && break; sleep 0.1; done
+. "$(dirname "$0")/../scripts/xvfb.sh"
+start_xvfb
 cycle() {
   echo "key 0"; echo "wait-idle"
   echo "click 640 360"; echo "wait-idle"
@@ -29,7 +27,7 @@ cycle() {
 genes=(TP53 EGFR chr7:55,000,000 chr1#1:100,000,000 MYC chr9 BRCA1 chrX:20Mb)
 cycle TP53 > "$out/one.txt"
 start=$(date +%s.%N)
-DISPLAY=$display "$bin" view "$@" --size 1280x720 --script "$out/one.txt" >"$out/one.log" 2>&1
+"$bin" view "$@" --size 1280x720 --script "$out/one.txt" >"$out/one.log" 2>&1
 one=$(echo "$(date +%s.%N) - $start" | bc)
 cycles=$(echo "($minutes * 60) / $one + 1" | bc)
 first=$(echo "60 / $one + 1" | bc)
@@ -43,7 +41,7 @@ echo "one cycle: ${one} s (with start-up); $cycles cycles, memory marked after $
   echo "expect memory-within 5%"
 } >"$out/long.txt"
 start=$(date +%s)
-DISPLAY=$display /usr/bin/time -v "$bin" view "$@" --size 1280x720 --script "$out/long.txt" >"$out/long.log" 2>&1 && status=0 || status=$?
+/usr/bin/time -v "$bin" view "$@" --size 1280x720 --script "$out/long.txt" >"$out/long.log" 2>&1 && status=0 || status=$?
 echo "replay: $(( $(date +%s) - start )) s, exit $status"
 grep -E "resident memory|expect memory|memory-within|Maximum resident" "$out/long.log" || true
 exit $status

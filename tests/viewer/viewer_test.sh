@@ -7,13 +7,9 @@ bin=${ST_BIN:?}; diff=${ST_IMAGE_DIFF:?}; here=$(cd "$(dirname "$0")" && pwd); g
 out=${ST_GOLDEN_OUT:-$(mktemp -d)}; mkdir -p "$out"
 tmp=$(mktemp -d)
 export XDG_CACHE_HOME=$tmp/cache LP_NUM_THREADS=${LP_NUM_THREADS:-2}
-command -v Xvfb >/dev/null || { echo "Xvfb is not installed (scripts/install-deps.sh installs it)"; exit 1; }
-display=:$(( 90 + RANDOM % 400 ))
-Xvfb "$display" -screen 0 1280x720x24 -nolisten tcp >"$tmp/xvfb.log" 2>&1 &
-xvfb=$!
-trap 'kill $xvfb 2>/dev/null; rm -rf "$tmp"' EXIT
-for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X${display#:}" ] && break; sleep 0.1; done
-export DISPLAY=$display
+. "$here/../../scripts/xvfb.sh"
+start_xvfb || exit 1
+trap 'kill $ST_XVFB_PID 2>/dev/null; rm -rf "$tmp"' EXIT
 pass=0; fail=0
 replay() {  # name script genome-options...
   local name=$1 script=$2; shift 2
