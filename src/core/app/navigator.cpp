@@ -13,7 +13,8 @@ constexpr double kSettle = 1e-4;             // scale: close enough to the goal
 constexpr double kMinLevelFlight_s = 0.4, kMaxLevelFlight_s = 2.0;
 constexpr double kFiberFromScale = 2.0;      // chromosome with detail: a click focuses a fiber
 constexpr double kNucleosomeFromScale = 4.0; // nucleosomes: a click focuses a nucleosome
-constexpr uint32_t kNearbyFibers = 2;        // pan: nucleosomes searched on the nearest fiber and this many each side
+constexpr uint32_t kNearbyFibers = 2;
+constexpr double kMinOrbitCos = 0.25;         // orbit: the azimuth step grows at most 4x near the poles        // pan: nucleosomes searched on the nearest fiber and this many each side
 
 Vec3d add(Vec3d a, Vec3d b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 Vec3d sub(Vec3d a, Vec3d b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
@@ -72,7 +73,12 @@ void Navigator::zoom(double notches, bool fine) {
 }
 
 void Navigator::orbit(double dx_px, double dy_px) {
-    azimuth_ -= dx_px * tuning_.orbit_deg_per_px;
+    // The azimuth turns about the vertical: seen from a steep line of sight
+    // that moves the view by the azimuth times the cosine of the elevation,
+    // so the azimuth step is divided by it (up to 4x) and a pixel turns the
+    // picture by the same angle at any elevation.
+    const double steep = std::max(std::cos(view_elevation_), kMinOrbitCos);
+    azimuth_ -= dx_px * tuning_.orbit_deg_per_px / steep;
     azimuth_ = std::remainder(azimuth_, 360.0);
     elevation_ = std::clamp(elevation_ + dy_px * tuning_.orbit_deg_per_px, -tuning_.max_elevation_deg, tuning_.max_elevation_deg);
 }
@@ -243,6 +249,7 @@ plan::RenderPlan Navigator::plan(const Genome& g, const scale::ScaleParams& p) c
     right_ = normalise(cross(fwd, c.up));
     up_ = cross(right_, fwd);
     view_height_nm_ = 2 * c.distance_nm * std::tan(c.fov_deg * M_PI / 360);
+    view_elevation_ = std::asin(std::clamp(-fwd.y, -1.0, 1.0));
     return rp;
 }
 

@@ -100,6 +100,7 @@ private:
     // Of the last plan's camera, for pan (which has no genome at hand).
     mutable double view_height_nm_ = 0;   // view height at the focus
     mutable plan::Vec3d right_{1, 0, 0}, up_{0, 1, 0};
+    mutable double view_elevation_ = 0;  // of the line of sight (radians), for orbit
 };
 
 }  // namespace st::app

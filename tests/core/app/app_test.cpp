@@ -202,14 +202,21 @@ TEST(Navigator, OrbitTurnsAroundTheFocusAtTheSameDistance) {
     const Genome& g = mini();
     Navigator nav(g, focus_on(g, "chr7"), 2.5);
     const auto a = nav.plan(g, {}).camera;
-    nav.orbit(200, 0);  // 60 degrees
+    // 200 px in steps of 2 px at 0.3 degrees each: the line of sight sweeps
+    // 60 degrees whatever its elevation (the azimuth step is divided by the
+    // cosine of the elevation; chr7's clear line of sight is steep here).
+    double swept = 0;
+    plan::Vec3d prev = dir_of(a);
+    for (int i = 0; i < 100; ++i) {
+        nav.orbit(2, 0);
+        const auto c = nav.plan(g, {}).camera;
+        swept += angle_between(prev, dir_of(c));
+        prev = dir_of(c);
+    }
+    EXPECT_NEAR(swept * 180 / M_PI, 60, 3);
     const auto b = nav.plan(g, {}).camera;
     EXPECT_NEAR(dist(a.target, b.target), 0, 1e-6);
     EXPECT_NEAR(dist(b.eye, b.target), dist(a.eye, a.target), 1e-6 * dist(a.eye, a.target));
-    // 200 px at 0.3 degrees each: 60 degrees about the vertical (the heading).
-    const auto heading = [](plan::Vec3d d) { return std::atan2(d.x, d.z) * 180 / M_PI; };
-    EXPECT_NEAR(std::abs(std::remainder(heading(dir_of(a)) - heading(dir_of(b)), 360.0)), 60, 0.5);
-    EXPECT_GT(angle_between(dir_of(a), dir_of(b)), 0.01);
     nav.orbit(0, 10000);
     EXPECT_DOUBLE_EQ(nav.elevation_deg(), 70.0);  // short of the pole
 }
@@ -325,7 +332,8 @@ TEST(Input, PressAndReleaseIsAClickADragOrbitsOrPans) {
     for (int i = 1; i <= 10; ++i) in.move(100 + 10 * i, 100, 400);
     EXPECT_TRUE(in.dragging());
     EXPECT_FALSE(in.release(app::Button::Left, 200, 100, g, p));
-    EXPECT_NEAR(nav.azimuth_deg(), -30, 1e-9);  // 100 px at 0.3 degrees each
+    EXPECT_LT(nav.azimuth_deg(), -29.9);  // 100 px at 0.3 degrees each, more where the line of sight is steep
+    EXPECT_GT(nav.azimuth_deg(), -120.1);
     const uint32_t before = nav.focus().element;
     in.press(app::Button::Right, 200, 200);
     for (int i = 1; i <= 10; ++i) in.move(200 + 15 * i, 200, 400);
