@@ -315,8 +315,7 @@ void Viewer::update_hover() {
     cursor_moved_ = false;
     const auto hit = pick_at(cursor_x_, cursor_y_);
     const auto t = nav_->click_target(*genome_, hit);
-    const bool grch38 = genome_->assembly.empty() || genome_->assembly == "hg38" || genome_->assembly == "GRCh38";
-    hover_ = app::describe(*genome_, hit, grch38 ? &genes_ : nullptr, opt_.view.template_file.empty());
+    hover_ = app::describe(*genome_, hit, app::is_grch38(genome_->assembly) ? &genes_ : nullptr, opt_.view.template_file.empty());
     if (!same_target(t, hover_target_)) {
         hover_target_ = t;
         dirty_ = true;

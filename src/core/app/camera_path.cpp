@@ -1,5 +1,7 @@
 #include "core/app/camera_path.hpp"
 
+#include "core/app/navigator.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -9,16 +11,9 @@
 namespace st::app {
 namespace {
 
-using plan::Vec3d;
-
 double smoothstep01(double x) {
     x = std::clamp(x, 0.0, 1.0);
     return x * x * (3 - 2 * x);
-}
-Vec3d lerp(Vec3d a, Vec3d b, double t) { return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t}; }
-Vec3d unit(Vec3d a) {
-    const double l = std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
-    return l > 0 ? Vec3d{a.x / l, a.y / l, a.z / l} : Vec3d{0, 0, 1};
 }
 
 }  // namespace
@@ -118,21 +113,9 @@ plan::RenderPlan CameraPath::plan_at(double u) const {
     // A new focus: the layers of the nearer keyframe, the camera eased
     // between the two foci's cameras.
     plan::RenderPlan pa = at(foci_[i]), pb = at(foci_[j]);
-    const double e = smoothstep01(f);
-    plan::RenderPlan out = f < 0.5 ? std::move(pa) : std::move(pb);
-    const plan::Camera &ca = f < 0.5 ? out.camera : pa.camera, &cb = f < 0.5 ? pb.camera : out.camera;
-    plan::Camera c = cb;
-    c.target = lerp(ca.target, cb.target, e);
-    const Vec3d da = unit({ca.eye.x - ca.target.x, ca.eye.y - ca.target.y, ca.eye.z - ca.target.z});
-    const Vec3d db = unit({cb.eye.x - cb.target.x, cb.eye.y - cb.target.y, cb.eye.z - cb.target.z});
-    const Vec3d d = unit(lerp(da, db, e));
-    c.distance_nm = std::exp(std::log(std::max(ca.distance_nm, 1e-6)) * (1 - e) + std::log(std::max(cb.distance_nm, 1e-6)) * e);
-    c.eye = {c.target.x + d.x * c.distance_nm, c.target.y + d.y * c.distance_nm, c.target.z + d.z * c.distance_nm};
-    c.onto_nucleotide = static_cast<float>(ca.onto_nucleotide + (cb.onto_nucleotide - ca.onto_nucleotide) * e);
-    for (int k = 0; k < 2; ++k) c.near_fade_nm[k] = ca.near_fade_nm[k] + (cb.near_fade_nm[k] - ca.near_fade_nm[k]) * e;
-    plan::fit_clip_planes(c, out.genome_frame);
-    out.camera = c;
-    return out;
+    plan::RenderPlan& out = f < 0.5 ? pa : pb;
+    out.camera = blend_cameras(pa.camera, pb.camera, smoothstep01(f), out.genome_frame);
+    return std::move(out);
 }
 
 }  // namespace st::app

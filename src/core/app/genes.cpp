@@ -38,6 +38,11 @@ uint32_t to_u32(std::string_view s, size_t line_no, const char* what) {
 
 }  // namespace
 
+bool is_grch38(std::string_view assembly) {
+    const std::string a = upper(assembly);
+    return a.empty() || a == "HG38" || a == "GRCH38";
+}
+
 GeneTable GeneTable::parse(std::string_view text) {
     GeneTable t;
     std::string_view line;
@@ -66,6 +71,8 @@ GeneTable GeneTable::parse(std::string_view text) {
     for (uint32_t i = 0; i < n; ++i) keys[i] = upper(t.genes_[i].symbol);
     // Equal symbols keep table order, so the most cited one is found first.
     std::stable_sort(t.by_symbol_.begin(), t.by_symbol_.end(), [&](uint32_t a, uint32_t b) { return keys[a] < keys[b]; });
+    t.symbol_keys_.reserve(n);
+    for (uint32_t i : t.by_symbol_) t.symbol_keys_.push_back(std::move(keys[i]));
     std::sort(t.by_position_.begin(), t.by_position_.end(), [&](uint32_t a, uint32_t b) {
         const Gene &x = t.genes_[a], &y = t.genes_[b];
         return x.chrom != y.chrom ? x.chrom < y.chrom : x.start < y.start;
@@ -80,24 +87,21 @@ const GeneTable& GeneTable::builtin() {
 
 const Gene* GeneTable::find(std::string_view symbol) const {
     const std::string key = upper(io::trim(symbol));
-    auto it = std::lower_bound(by_symbol_.begin(), by_symbol_.end(), key,
-                               [&](uint32_t i, const std::string& k) { return upper(genes_[i].symbol) < k; });
-    if (it == by_symbol_.end() || upper(genes_[*it].symbol) != key) return nullptr;
-    return &genes_[*it];
+    const auto it = std::lower_bound(symbol_keys_.begin(), symbol_keys_.end(), key);
+    if (it == symbol_keys_.end() || *it != key) return nullptr;
+    return &genes_[by_symbol_[static_cast<size_t>(it - symbol_keys_.begin())]];
 }
 
 std::vector<const Gene*> GeneTable::complete(std::string_view prefix, size_t limit) const {
     const std::string key = upper(io::trim(prefix));
     std::vector<const Gene*> out;
     if (key.empty()) return out;
-    auto it = std::lower_bound(by_symbol_.begin(), by_symbol_.end(), key,
-                               [&](uint32_t i, const std::string& k) { return upper(genes_[i].symbol) < k; });
-    for (; it != by_symbol_.end() && upper(genes_[*it].symbol).starts_with(key); ++it) out.push_back(&genes_[*it]);
-    // The exact match first, then the most cited.
-    std::stable_sort(out.begin(), out.end(), [&](const Gene* a, const Gene* b) {
-        const bool ea = upper(a->symbol) == key, eb = upper(b->symbol) == key;
-        return ea != eb ? ea : a->rank < b->rank;
-    });
+    for (auto it = std::lower_bound(symbol_keys_.begin(), symbol_keys_.end(), key); it != symbol_keys_.end() && it->starts_with(key); ++it)
+        out.push_back(&genes_[by_symbol_[static_cast<size_t>(it - symbol_keys_.begin())]]);
+    // The exact match first (they sort first: the key is their prefix), then the most cited.
+    const auto exact = static_cast<ptrdiff_t>(std::find_if(out.begin(), out.end(), [&](const Gene* g) { return g->symbol.size() != key.size(); }) -
+                                              out.begin());
+    std::stable_sort(out.begin() + exact, out.end(), [](const Gene* a, const Gene* b) { return a->rank < b->rank; });
     if (out.size() > limit) out.resize(limit);
     return out;
 }

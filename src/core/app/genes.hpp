@@ -25,6 +25,10 @@ struct NearGene {
     uint32_t distance_bp = 0;  // 0 when the position is inside the gene
 };
 
+// Whether a genome's assembly is the gene table's (GRCh38 / hg38; an
+// unknown assembly is taken to be).
+bool is_grch38(std::string_view assembly);
+
 class GeneTable {
 public:
     GeneTable() = default;
@@ -48,6 +52,7 @@ public:
 private:
     std::vector<Gene> genes_;              // table order (most cited first)
     std::vector<uint32_t> by_symbol_;      // indices sorted by upper-case symbol
+    std::vector<std::string> symbol_keys_; // the upper-case symbols in by_symbol_'s order (made once)
     std::vector<uint32_t> by_position_;    // indices sorted by (chrom, start)
 };
 

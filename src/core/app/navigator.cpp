@@ -61,6 +61,18 @@ uint32_t nearest_in(const Level& lv, Range r, Vec3d p) {
 
 }  // namespace
 
+plan::Camera blend_cameras(const plan::Camera& a, const plan::Camera& b, double e, const plan::GenomeFrame& gf) {
+    plan::Camera c = b;
+    c.target = lerp(a.target, b.target, e);
+    const Vec3d dir = slerp(normalise(sub(a.eye, a.target)), normalise(sub(b.eye, b.target)), e);
+    c.distance_nm = std::exp(std::log(std::max(a.distance_nm, 1e-6)) * (1 - e) + std::log(std::max(b.distance_nm, 1e-6)) * e);
+    c.eye = add(c.target, mul(dir, c.distance_nm));
+    for (int k = 0; k < 2; ++k) c.near_fade_nm[k] = a.near_fade_nm[k] + (b.near_fade_nm[k] - a.near_fade_nm[k]) * e;
+    c.onto_nucleotide = static_cast<float>(a.onto_nucleotide + (b.onto_nucleotide - a.onto_nucleotide) * e);
+    plan::fit_clip_planes(c, gf);
+    return c;
+}
+
 Navigator::Navigator(const Genome&, const plan::Focus& focus, double s, NavTuning tuning)
     : tuning_(tuning), focus_(focus), scale_(std::clamp(s, 0.0, kTop)), goal_(scale_) {}
 
@@ -229,22 +241,8 @@ plan::RenderPlan Navigator::plan(const Genome& g, const scale::ScaleParams& p) c
     plan::Camera& c = rp.camera;
     c.eye = add(c.eye, pan_nm_);
     c.target = add(c.target, pan_nm_);
-    if (flight_) {
-        // From the camera the flight began with to the live one: the point
-        // looked at on a straight line, the direction on an arc, the
-        // distance log-linearly (a constant zoom speed).
-        const plan::Camera& a = flight_->from;
-        const double e = smoothstep01(flight_->t / tuning_.fly_s);
-        const Vec3d target = lerp(a.target, c.target, e);
-        const Vec3d dir = slerp(normalise(sub(a.eye, a.target)), normalise(sub(c.eye, c.target)), e);
-        const double d = std::exp(std::log(std::max(a.distance_nm, 1e-6)) * (1 - e) + std::log(std::max(c.distance_nm, 1e-6)) * e);
-        c.target = target;
-        c.eye = add(target, mul(dir, d));
-        c.distance_nm = d;
-        for (int k = 0; k < 2; ++k) c.near_fade_nm[k] = a.near_fade_nm[k] + (c.near_fade_nm[k] - a.near_fade_nm[k]) * e;
-        c.onto_nucleotide = static_cast<float>(a.onto_nucleotide + (c.onto_nucleotide - a.onto_nucleotide) * e);
-    }
-    plan::fit_clip_planes(c, rp.genome_frame);
+    if (flight_) c = blend_cameras(flight_->from, c, smoothstep01(flight_->t / tuning_.fly_s), rp.genome_frame);
+    else plan::fit_clip_planes(c, rp.genome_frame);
     const Vec3d fwd = normalise(sub(c.target, c.eye));
     right_ = normalise(cross(fwd, c.up));
     up_ = cross(right_, fwd);

@@ -35,6 +35,13 @@ struct ClickTarget {
     int64_t bp = -1;  // the focus position (-1: the chromosome's median fiber)
 };
 
+// The camera e (0..1) of the way from `from` to `to`: the point looked at
+// on a straight line, the direction on an arc, the distance log-linearly (a
+// constant zoom speed), the near fade and the move onto the nucleotide
+// linearly; near and far fitted to the genome again. The Navigator's
+// flights and a camera path's change of focus both use it.
+plan::Camera blend_cameras(const plan::Camera& from, const plan::Camera& to, double e, const plan::GenomeFrame& gf);
+
 class Navigator {
 public:
     Navigator(const Genome& g, const plan::Focus& focus, double scale, NavTuning tuning = {});

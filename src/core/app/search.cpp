@@ -26,11 +26,6 @@ std::string chromosome_name(std::string_view typed, const Genome& g) {
     return "";
 }
 
-bool assembly_is_grch38(std::string_view a) {
-    const std::string l = lower(a);
-    return l.empty() || l == "hg38" || l == "grch38";
-}
-
 }  // namespace
 
 std::string with_commas(uint64_t v) {
@@ -110,7 +105,7 @@ SearchHit search(std::string_view text, const Genome& g, const GeneTable& genes)
         for (const Gene* c : close) hint += (hint.empty() ? "; did you mean " : ", ") + c->symbol;
         throw std::invalid_argument(fmt::format("no chromosome or gene '{}'{}", q, hint));
     }
-    if (!assembly_is_grch38(g.assembly))
+    if (!is_grch38(g.assembly))
         throw std::invalid_argument(fmt::format("{} is placed from the GRCh38 gene table, but this genome is {}; type its position instead",
                                                 gene->symbol, g.assembly));
     const std::string cname = chromosome_name(gene->chrom, g);
