@@ -1,6 +1,7 @@
 // Benchmarks of the genome core: whole-genome generation, native save and
 // load, GSS and .3dg parse throughput (MB/s), and peak memory. Numbers go
 // into docs/BENCHMARKS.md (run: build/release/bench/st_bench).
+#include <utility>
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -44,7 +45,7 @@ void BM_GenerateHuman(benchmark::State& st) {
     for (auto _ : st) {
         Genome g = synth::generate(o);
         n = g.levels[3].size();
-        benchmark::DoNotOptimize(g.levels[3].pos.data());
+        benchmark::DoNotOptimize(std::as_const(g).levels[3].pos.data());
     }
     st.counters["nucleosomes"] = static_cast<double>(n);
     st.counters["peak_rss_MiB"] = peak_rss_mib();
@@ -66,7 +67,7 @@ void BM_NativeLoadWarm(benchmark::State& st) {
     { Genome warm = io::read_native(p); }  // page cache warm
     for (auto _ : st) {
         Genome g = io::read_native(p);
-        benchmark::DoNotOptimize(g.levels[3].pos.data());
+        benchmark::DoNotOptimize(std::as_const(g).levels[3].pos.data());
     }
     st.counters["MB/s"] = benchmark::Counter(static_cast<double>(std::filesystem::file_size(p)) / 1e6,
                                              benchmark::Counter::kIsIterationInvariantRate);
@@ -90,7 +91,7 @@ void BM_GssParse(benchmark::State& st) {
     for (auto _ : st) {
         io::ImportReport r;
         Genome g = io::parse_gss(text, "mini.gss", {}, r);
-        benchmark::DoNotOptimize(g.levels[3].pos.data());
+        benchmark::DoNotOptimize(std::as_const(g).levels[3].pos.data());
     }
     st.SetBytesProcessed(static_cast<int64_t>(st.iterations() * text.size()));
     st.counters["MB"] = static_cast<double>(text.size()) / 1e6;
@@ -102,7 +103,7 @@ void BM_TdgParse(benchmark::State& st) {
     for (auto _ : st) {
         io::ImportReport r;
         Genome g = io::parse_3dg(text, "cell.3dg", {}, {}, r);
-        benchmark::DoNotOptimize(g.levels[1].pos.data());
+        benchmark::DoNotOptimize(std::as_const(g).levels[1].pos.data());
     }
     st.SetBytesProcessed(static_cast<int64_t>(st.iterations() * text.size()));
     st.counters["MB"] = static_cast<double>(text.size()) / 1e6;
@@ -136,7 +137,7 @@ void fill_benchmark(benchmark::State& st, const Genome& coarse) {
         st.ResumeTiming();
         synth::fill_missing_levels(g, o);
         n = g.levels[3].size();
-        benchmark::DoNotOptimize(g.levels[3].pos.data());
+        benchmark::DoNotOptimize(std::as_const(g).levels[3].pos.data());
     }
     st.counters["particles"] = static_cast<double>(coarse.levels[1].size());
     st.counters["nucleosomes"] = static_cast<double>(n);
@@ -165,7 +166,7 @@ void BM_FilledCellNativeReload(benchmark::State& st) {
     { Genome warm = io::read_native(p); }
     for (auto _ : st) {
         Genome g = io::read_native(p);
-        benchmark::DoNotOptimize(g.levels[3].pos.data());
+        benchmark::DoNotOptimize(std::as_const(g).levels[3].pos.data());
     }
     st.counters["MB"] = static_cast<double>(std::filesystem::file_size(p)) / 1e6;
 }

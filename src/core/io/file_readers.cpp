@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -29,8 +30,13 @@ struct Fd {
 
 }  // namespace
 
-// The sections go from the page cache straight into the genome's arrays
-// (pread, on two threads for a large file): one copy, no mapping.
+// The file is mapped and the genome's arrays are views of its sections
+// (st::Array): a 600 MB genome loads without fresh pages, which cost more
+// than the reading itself on a virtual machine, and its pages stay shared
+// with the page cache. The file must not be changed in place while the
+// genome lives; ScaleTrotter writes through a temporary file and a rename,
+// which leaves a mapping intact. A file that cannot be mapped (a pipe, a
+// special file) is read with pread instead, on two threads.
 Genome read_native(const std::string& path) {
     const Fd f{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
     if (f.fd < 0) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
@@ -48,6 +54,17 @@ Genome read_native(const std::string& path) {
             offset += static_cast<uint64_t>(r);
         }
     };
+    if (S_ISREG(sb.st_mode) && src.size > 0) {
+        void* m = ::mmap(nullptr, src.size, PROT_READ, MAP_PRIVATE, f.fd, 0);
+        if (m != MAP_FAILED) {
+            const size_t n = src.size;
+            src.keep = std::shared_ptr<const void>(m, [n](const void* p) { ::munmap(const_cast<void*>(p), n); });
+            src.mapped = static_cast<const uint8_t*>(m);
+            src.read = [base = src.mapped](void* dst, uint64_t offset, uint64_t size) {
+                if (size) std::memcpy(dst, base + offset, size);
+            };
+        }
+    }
     return native_layout::read_native(src, path);
 }
 

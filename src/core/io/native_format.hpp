@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string_view>
 
 #include "core/model/genome.hpp"
@@ -48,9 +49,15 @@ inline uint64_t align_up(uint64_t v) { return (v + kAlign - 1) / kAlign * kAlign
 // throw InputError). Memory: a memcpy; a file (st_io_files): pread, so that
 // sections go straight from the page cache into the genome's arrays, on two
 // threads. read may be called from two threads at once.
+//
+// A memory-mapped file sets `mapped` (the whole file) and `keep` (what keeps
+// the mapping alive): the genome's arrays are then views of its sections
+// (st::Array), checksummed in place, and nothing is copied.
 struct Source {
     uint64_t size = 0;
     std::function<void(void* dst, uint64_t offset, uint64_t n)> read;
+    const uint8_t* mapped = nullptr;
+    std::shared_ptr<const void> keep;
 };
 Genome read_native(const Source& src, std::string_view name);
 

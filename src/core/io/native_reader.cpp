@@ -93,10 +93,13 @@ Genome native_layout::read_native(const Source& src, std::string_view name_view)
                                       fmt::format("section {} (kind {}, level {}) out of bounds: [{}, +{}) in {} bytes", i,
                                                   s.kind, s.level, s.offset, s.size, file_size));
     }
+    auto check_section = [&](const Section& s, const void* data) {
+        if (XXH3_64bits(data, s.size) != s.checksum)
+            throw InputError::at_byte(name, s.offset, fmt::format("section {} (level {}) checksum mismatch (corrupted)", s.kind, s.level));
+    };
     auto section_data = [&](const Section& s, void* dst) {
         src.read(dst, s.offset, s.size);
-        if (XXH3_64bits(dst, s.size) != s.checksum)
-            throw InputError::at_byte(name, s.offset, fmt::format("section {} (level {}) checksum mismatch (corrupted)", s.kind, s.level));
+        check_section(s, dst);
     };
 
     Genome g;
@@ -137,12 +140,13 @@ Genome native_layout::read_native(const Source& src, std::string_view name_view)
     } catch (const std::exception& e) {
         throw InputError::at_byte(name, meta_s->offset, std::string("bad metadata: ") + e.what());
     }
-    // Check every section's size first, then allocate, read and checksum the
-    // sections, largest first, on two threads when they are large (fresh
-    // pages cost as much as reading them, so that is shared out too).
+    // Check every section's size first, then read and checksum the sections,
+    // largest first, on two threads when they are large (fresh pages cost as
+    // much as reading them, so that is shared out too). A mapped file's
+    // sections are checksummed where they lie and viewed, not copied.
     struct Job {
         const Section* s;
-        std::function<void*()> allocate;
+        std::function<void()> run;
     };
     std::vector<Job> jobs;
     uint64_t total = 0;
@@ -158,14 +162,24 @@ Genome native_layout::read_native(const Source& src, std::string_view name_view)
         seen[s.level][s.kind] = true;
         Level& lv = g.levels[s.level];
         const uint64_t n = counts[s.level];
-        auto size_for = [&](auto& vec, uint64_t count) {
-            using T = typename std::decay_t<decltype(vec)>::value_type;
+        auto size_for = [&](auto& arr, uint64_t count) {
+            using T = typename std::decay_t<decltype(arr)>::value_type;
             if (s.size != count * sizeof(T))
                 throw InputError::at_byte(name, s.offset, fmt::format("section {} (level {}) has {} bytes, expected {}", s.kind, s.level, s.size, count * sizeof(T)));
-            jobs.push_back({&s, [&vec, count]() -> void* {
-                                vec.resize(count);
-                                return vec.data();
-                            }});
+            const Section* sp = &s;
+            if (src.mapped && s.offset % alignof(T) == 0) {
+                jobs.push_back({sp, [&, sp, count] {
+                                    const uint8_t* at = src.mapped + sp->offset;
+                                    check_section(*sp, at);
+                                    arr = Array<T>::view(reinterpret_cast<const T*>(at), count, src.keep);
+                                }});
+            } else {
+                jobs.push_back({sp, [&, sp, count] {
+                                    arr.resize(count);
+                                    src.read(arr.data(), sp->offset, sp->size);
+                                    check_section(*sp, arr.data());
+                                }});
+            }
             total += s.size;
         };
         switch (s.kind) {
@@ -187,7 +201,7 @@ Genome native_layout::read_native(const Source& src, std::string_view name_view)
     auto worker = [&] {
         for (size_t j; (j = next.fetch_add(1)) < jobs.size();) {
             try {
-                section_data(*jobs[j].s, jobs[j].allocate());
+                jobs[j].run();
             } catch (...) {
                 std::lock_guard lock(failure_m);
                 if (!failure) failure = std::current_exception();

@@ -19,7 +19,7 @@ struct Blob {
 };
 
 template <class T>
-void add(std::vector<Blob>& out, uint32_t kind, uint32_t level, const std::vector<T>& v) {
+void add(std::vector<Blob>& out, uint32_t kind, uint32_t level, const Array<T>& v) {
     if (!v.empty()) out.push_back({kind, level, v.data(), v.size() * sizeof(T)});
 }
 

@@ -38,8 +38,8 @@ std::string_view copy_name(Copy c) {
 }
 
 template <class T>
-static size_t bytes_of(const std::vector<T>& v) {
-    return v.capacity() * sizeof(T);
+static size_t bytes_of(const Array<T>& v) {
+    return v.bytes();
 }
 
 size_t Level::resident_bytes() const {

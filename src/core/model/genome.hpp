@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/util/array.hpp"
+
 namespace st {
 
 struct Vec3 {
@@ -33,14 +35,14 @@ inline constexpr uint32_t kNoParent = 0xFFFFFFFFu;
 // [child_begin[i], child_begin[i+1]) of the next finer level; siblings are
 // contiguous, so a chromosome or a strand of fibers is an index range.
 struct Level {
-    std::vector<Vec3> pos;            // centre in nm, nucleus frame
-    std::vector<float> radius;        // nm; empty: every element has uniform_radius
+    Array<Vec3> pos;            // centre in nm, nucleus frame
+    Array<float> radius;        // nm; empty: every element has uniform_radius
     float uniform_radius = 0;
-    std::vector<uint32_t> start;      // genomic start, 0-based, on its chromosome
-    std::vector<uint32_t> end;        // exclusive end; empty: ranges are contiguous
+    Array<uint32_t> start;      // genomic start, 0-based, on its chromosome
+    Array<uint32_t> end;        // exclusive end; empty: ranges are contiguous
                                       // (end = next sibling's start, last = parent's end)
-    std::vector<uint32_t> parent;     // index into the coarser level; empty for chromosomes
-    std::vector<uint32_t> child_begin;  // size()+1 entries when a finer level exists
+    Array<uint32_t> parent;     // index into the coarser level; empty for chromosomes
+    Array<uint32_t> child_begin;  // size()+1 entries when a finer level exists
 
     size_t size() const { return pos.size(); }
     float radius_of(size_t i) const { return radius.empty() ? uniform_radius : radius[i]; }
@@ -75,8 +77,8 @@ struct Genome {
     // Bounding sphere per element (covers the element and all its descendants),
     // filled by compute_bounds(); empty until then.
     struct Bounds {
-        std::vector<Vec3> centre;
-        std::vector<float> radius;
+        Array<Vec3> centre;
+        Array<float> radius;
     };
     std::array<Bounds, kLevelCount> bounds;
 

@@ -11,6 +11,7 @@
 #include "core/frame/culler.hpp"
 #include "core/frame/frame_json.hpp"
 #include "core/frame/pick.hpp"
+#include "core/io/native.hpp"
 #include "core/molecule/template.hpp"
 #include "core/synth/generator.hpp"
 
@@ -478,6 +479,27 @@ TEST(FrameCache, MovingTheFocusKeepsMemoryBounded) {
     }
     EXPECT_LE(peak, cache.max_bytes());
     EXPECT_GT(cache.misses(), 20u);
+}
+
+// Drawing a genome loaded from a mapped native file reads its arrays where
+// they lie: no frame of the journey copies one (st::Array's copy on write).
+TEST(Frame, AMappedGenomeIsNeverCopied) {
+    const std::string path = ::testing::TempDir() + "/frame_mapped.stg";
+    io::write_native(mini(), path);
+    const Genome g = io::read_native(path);
+    ASSERT_TRUE(g.levels[3].pos.is_view());
+    scale::ScaleParams p;
+    const plan::Focus focus = plan::resolve_focus(g, plan::parse_focus("chr7"), p);
+    frame::FrameCache cache;
+    const frame::Assets assets{&molecule::builtin_template(), nullptr};
+    const auto copies = detail::array_view_copies().load();
+    size_t spheres = 0;
+    for (double s = 0; s <= 7.0; s += 0.25) {
+        const frame::Frame f = frame::build_frame(g, plan::build_plan(g, s, 0, focus, p), p, assets, {320, 180}, cache);
+        for (const auto& l : f.layers) spheres += l.instances();
+    }
+    EXPECT_GT(spheres, 0u);
+    EXPECT_EQ(detail::array_view_copies().load(), copies);
 }
 
 TEST(Frame, ResizeWithANewAspectRatio) {

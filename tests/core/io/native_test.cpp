@@ -103,3 +103,34 @@ TEST(Native, CacheLoadsAndRegeneratesBadFiles) {
     test::expect_same_genome(a.genome, c.genome, 0.f);
     ::unsetenv("XDG_CACHE_HOME");
 }
+
+// A native file is mapped: the genome's arrays are views of the file's
+// sections (no copy), a change copies only the array changed (copy on
+// write, other genomes sharing the mapping untouched), and the mapping
+// outlives the file's name (the cache replaces files by rename).
+TEST(Native, FilesAreMappedAndCopiedOnWrite) {
+    const Genome g = mini();
+    const std::string p = test::temp_path("mapped.stg");
+    io::write_native(g, p);
+    Genome a = io::read_native(p);
+    for (int k = 0; k < a.level_count; ++k) {
+        EXPECT_TRUE(a.levels[k].pos.is_view()) << k;
+        EXPECT_TRUE(a.levels[k].start.is_view()) << k;
+    }
+    const Genome b = a;  // shares the mapping
+    std::remove(p.c_str());
+    const auto copies = detail::array_view_copies().load();
+    const Vec3 moved{1, 2, 3};
+    a.levels[3].pos[5] = moved;
+    EXPECT_EQ(detail::array_view_copies().load(), copies + 1);
+    EXPECT_FALSE(a.levels[3].pos.is_view());
+    EXPECT_TRUE(a.levels[3].start.is_view());
+    EXPECT_EQ(a.levels[3].pos[5].x, 1.f);
+    EXPECT_EQ(b.levels[3].pos[5].x, g.levels[3].pos[5].x);
+    test::expect_same_genome(g, b, 0.f);
+    // Bytes in memory are copied: the caller owns them.
+    const std::vector<uint8_t> bytes = io::native_bytes(g);
+    const Genome c = io::read_native(std::span<const uint8_t>(bytes), "mem");
+    EXPECT_FALSE(c.levels[3].pos.is_view());
+    test::expect_same_genome(g, c, 0.f);
+}

@@ -77,7 +77,7 @@ Vec3 centroid_of(const Genome& g, LevelId l, uint32_t i) {
 // one chromosome copy with no gap between them, the share closer than
 // `contact`. Elements whose range does not follow the previous one's break
 // the chain.
-std::map<uint32_t, double> contact_probability(const Genome& g, const std::vector<Vec3>& pos, double contact) {
+std::map<uint32_t, double> contact_probability(const Genome& g, std::span<const Vec3> pos, double contact) {
     const LevelId l = LevelId::Locus;
     std::map<uint32_t, std::pair<uint64_t, uint64_t>> counts;
     for (uint32_t c = 0; c < g.chromosomes.size(); ++c) {
