@@ -15,8 +15,9 @@ add_executable(st_tests
   core/plan/plan_test.cpp
   core/molecule/template_test.cpp
   core/frame/frame_test.cpp
+  core/plot/colour_map_test.cpp
   core/app/app_test.cpp)
-target_link_libraries(st_tests PRIVATE st_app st_frame st_molecule st_io_files st_core st_warnings_base GTest::gtest_main)
+target_link_libraries(st_tests PRIVATE st_app st_frame st_plot st_molecule st_io_files st_core st_warnings_base GTest::gtest_main)
 target_compile_definitions(st_tests PRIVATE
   ST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
@@ -46,7 +47,7 @@ foreach(h epoxy/gl.h GL/gl.h GLES3/gl3.h EGL/egl.h GLFW/glfw3.h imgui.h)
     PASS_REGULAR_EXPRESSION "ScaleTrotter layering: <${h}> included from src/core" RESOURCE_LOCK build_dir)
 endforeach()
 # The libraries a browser build links call no POSIX file function and no htslib.
-set(ST_BROWSER_LIBS $<TARGET_FILE:st_core> $<TARGET_FILE:st_formats> $<TARGET_FILE:st_template_io> $<TARGET_FILE:st_molecule>)
+set(ST_BROWSER_LIBS $<TARGET_FILE:st_core> $<TARGET_FILE:st_formats> $<TARGET_FILE:st_template_io> $<TARGET_FILE:st_molecule> $<TARGET_FILE:st_plot>)
 if(TARGET st_frame)
   list(APPEND ST_BROWSER_LIBS $<TARGET_FILE:st_frame> $<TARGET_FILE:st_app>)
 endif()

@@ -6,6 +6,7 @@
 #   st_template_io  the nucleosome template reader on bytes (gemmi; C++17)
 #   st_molecule     nucleosome frames, linker DNA, the built-in template
 #   st_frame        the frame module (src/core/frame/*.cpp), when present
+#   st_plot         figures (heat maps, line and bar plots) and colour maps
 #
 # Everything that touches the file system is in st_io_files, which the CLI,
 # the renderer, the tests and the benchmarks link: files and atomic writes,
@@ -115,6 +116,15 @@ add_library(st_molecule STATIC molecule/template.cpp)
 target_include_directories(st_molecule PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(st_molecule PUBLIC st_core st_template_io PRIVATE st_warnings)
 st_core_library(st_molecule)
+
+# st_plot: figures as RGBA images (heat maps, line and bar plots, colour
+# bars) and colour maps, GL-free and file-free (the caller writes the PNG).
+add_library(st_plot STATIC
+  plot/colour_map.cpp
+  plot/colour_map_data.cpp)
+target_include_directories(st_plot PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(st_plot PUBLIC st_core PRIVATE st_warnings)
+st_core_library(st_plot)
 
 # st_frame: the frame layer (render plan + genome + assets + viewport ->
 # Frame), GL-free. It may link st_core and st_molecule, never st_io_files:

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The libraries a browser build links (st_core, st_template_io, st_molecule,
-# st_frame) may call no POSIX file function and nothing of htslib: their
+# st_frame, st_app, st_plot) may call no POSIX file function and nothing of htslib: their
 # undefined symbols (nm -u) must not name open/stat/mmap/popen/getenv/...,
 # hts_*/fai_*, or anything that only st_io_files defines.
 #   check_symbols.sh NM LIB...
