@@ -16,6 +16,8 @@ add_executable(st_tests
   core/molecule/template_test.cpp
   core/frame/frame_test.cpp
   core/plot/colour_map_test.cpp
+  core/plot/text_test.cpp
+  core/plot/plot_test.cpp
   core/app/app_test.cpp)
 target_link_libraries(st_tests PRIVATE st_app st_frame st_plot st_molecule st_io_files st_core st_warnings_base GTest::gtest_main)
 target_compile_definitions(st_tests PRIVATE

@@ -121,9 +121,13 @@ st_core_library(st_molecule)
 # bars) and colour maps, GL-free and file-free (the caller writes the PNG).
 add_library(st_plot STATIC
   plot/colour_map.cpp
-  plot/colour_map_data.cpp)
-target_include_directories(st_plot PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(st_plot PUBLIC st_core PRIVATE st_warnings)
+  plot/colour_map_data.cpp
+  plot/text.cpp
+  plot/draw.cpp
+  plot/plot.cpp)
+# stb_easy_font is header-only: its include path, no library.
+target_include_directories(st_plot PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${STB_INCLUDE_DIRS})
+target_link_libraries(st_plot PUBLIC st_core PRIVATE st_warnings fmt::fmt)
 st_core_library(st_plot)
 
 # st_frame: the frame layer (render plan + genome + assets + viewport ->
@@ -138,7 +142,7 @@ add_library(st_frame STATIC
   frame/frame_json.cpp
   frame/pick.cpp)
 target_include_directories(st_frame PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(st_frame PUBLIC st_core PRIVATE st_molecule st_warnings glm::glm nlohmann_json::nlohmann_json PkgConfig::STB)
+target_link_libraries(st_frame PUBLIC st_core PRIVATE st_plot st_molecule st_warnings glm::glm nlohmann_json::nlohmann_json)
 st_core_library(st_frame)
 
 # st_app: what the interactive viewer does that is not drawing: the camera

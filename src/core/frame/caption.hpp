@@ -1,7 +1,7 @@
 // Text burnt into a picture (GL-free, on the RGBA pixels of a still or a
 // tour frame): a line along the bottom edge on a dark band, e.g. that the
-// picture shows generated detail. Glyphs from stb_easy_font (Debian
-// libstb-dev), each pixel of the font a square of `scale` pixels.
+// picture shows generated detail. Glyphs from core/plot/text (stb_easy_font),
+// each pixel of the font a square of `scale` pixels.
 #pragma once
 
 #include <cstdint>
