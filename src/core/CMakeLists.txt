@@ -34,6 +34,7 @@ add_custom_command(
           ${PROJECT_SOURCE_DIR}/data/genome/hg38.cytoBandIdeo.txt
           ${PROJECT_SOURCE_DIR}/data/presets/teaching.json
           ${PROJECT_SOURCE_DIR}/data/presets/expert.json
+          ${PROJECT_SOURCE_DIR}/data/tracks/hg38.cpg_density_1mb.bedGraph
   COMMENT "Embedding data/genome")
 
 add_library(st_core STATIC
@@ -116,6 +117,14 @@ target_include_directories(st_molecule PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(st_molecule PUBLIC st_core st_template_io PRIVATE st_warnings)
 st_core_library(st_molecule)
 
+# st_track: genomic tracks on bytes in memory (BED, bedGraph), format
+# detection, and their means over the elements of a genome level. The
+# bigWig reader needs a path (libBigWig): it is in st_io_files.
+add_library(st_track STATIC track/track.cpp track/track_reader.cpp track/aggregate.cpp)
+target_include_directories(st_track PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${FAST_FLOAT_INCLUDE})
+target_link_libraries(st_track PUBLIC st_core PRIVATE st_warnings fmt::fmt)
+st_core_library(st_track)
+
 # st_frame: the frame layer (render plan + genome + assets + viewport ->
 # Frame), GL-free. It may link st_core and st_molecule, never st_io_files:
 # no htslib, no POSIX file calls. The poison and link checks cover it.
@@ -128,7 +137,7 @@ add_library(st_frame STATIC
   frame/frame_json.cpp
   frame/pick.cpp)
 target_include_directories(st_frame PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(st_frame PUBLIC st_core PRIVATE st_molecule st_warnings glm::glm nlohmann_json::nlohmann_json PkgConfig::STB)
+target_link_libraries(st_frame PUBLIC st_core st_track PRIVATE st_molecule st_warnings glm::glm nlohmann_json::nlohmann_json PkgConfig::STB)
 st_core_library(st_frame)
 
 # st_app: what the interactive viewer does that is not drawing: the camera
@@ -159,10 +168,25 @@ add_library(st_io_files STATIC
   io/fasta.cpp
   io/png_reader.cpp
   io/png_writer.cpp
+  io/compressed_file.cpp
+  track/track_files.cpp
   molecule/template_files.cpp)
 target_include_directories(st_io_files PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${FAST_FLOAT_INCLUDE})
-target_link_libraries(st_io_files PUBLIC st_core st_formats st_template_io st_molecule
+target_link_libraries(st_io_files PUBLIC st_core st_formats st_template_io st_molecule st_track
                       PRIVATE st_warnings PkgConfig::XXHASH PkgConfig::STB PkgConfig::HTSLIB)
+# bigWig tracks through libBigWig (Debian libbigwig-dev) where it is found;
+# without it a bigWig is named as unreadable.
+find_library(BIGWIG_LIBRARY NAMES BigWig)
+find_path(BIGWIG_INCLUDE_DIR NAMES bigWig.h)
+if(BIGWIG_LIBRARY AND BIGWIG_INCLUDE_DIR)
+  target_sources(st_io_files PRIVATE track/bigwig_reader.cpp)
+  target_include_directories(st_io_files PRIVATE ${BIGWIG_INCLUDE_DIR})
+  target_link_libraries(st_io_files PRIVATE ${BIGWIG_LIBRARY})
+  target_compile_definitions(st_io_files PRIVATE ST_WITH_BIGWIG=1)
+  message(STATUS "bigWig tracks: ${BIGWIG_LIBRARY}")
+else()
+  message(STATUS "bigWig tracks: libBigWig not found (apt-get install libbigwig-dev); bigWig files are refused")
+endif()
 st_core_library(st_io_files)
 
 # Configure-time layering check: no core library links a graphics or window

@@ -11,4 +11,5 @@ std::string_view genes_grch38_tsv();  // data/genome/genes_GRCh38.tsv
 std::string_view hg38_cytobands();    // data/genome/hg38.cytoBandIdeo.txt
 std::string_view preset_teaching();   // data/presets/teaching.json
 std::string_view preset_expert();     // data/presets/expert.json
+std::string_view cpg_density_bedgraph();  // data/tracks/hg38.cpg_density_1mb.bedGraph
 }  // namespace st::embedded
