@@ -5,7 +5,7 @@
 // Positions are relative to the camera (u_origin) so that precision holds
 // from the whole nucleus down to atoms.
 layout(location = 0) in vec4 a_sphere;   // xyz centre (nm, nucleus frame), w radius
-layout(location = 1) in uvec2 a_ids;     // parent index, chromosome index
+layout(location = 1) in uvec2 a_ids;     // parent index, colour (palette index; base code; highlight bit 24)
 
 uniform mat4 u_view;        // rotation only: camera-relative
 uniform mat4 u_proj;
@@ -14,7 +14,7 @@ uniform float u_near, u_far;
 uniform uint u_index;       // block index of instance 0 of this draw
 uniform uint u_id_offset;   // id = index + u_id_offset (the frame's id space)
 uniform bool u_mask_parent; // mask id: the parent (else the element itself)
-uniform int u_colouring;    // 0 single, 1 chromosome (2, 3: template layers only)
+uniform int u_colouring;    // 0 single, 1 chromosome, 4 track: the palette (2, 3: template layers only)
 uniform int u_colouring_to;
 uniform float u_colour_mix;
 uniform vec3 u_single;
@@ -40,7 +40,7 @@ flat out vec4 v_colour;
 flat out uvec2 v_ids;
 
 vec3 colour_for(int mode, uint colour) {
-    if (mode == 1) return u_palette[(colour & 0xFFFFu) % 128u];
+    if (mode == 1 || mode == 4) return u_palette[(colour & 0xFFFFu) % 128u];
     if (mode == 2 && u_by_base) return u_base_colours[min(colour >> 16, 5u)];
     if (mode == 2) return u_base_colours[4];
     return u_single;
@@ -55,6 +55,7 @@ void main() {
     v_radius = r;
     vec3 col = colour_for(u_colouring, a_ids.y);
     if (u_colour_mix > 0.0) col = mix(col, colour_for(u_colouring_to, a_ids.y), u_colour_mix);  // only while colours change
+    if ((a_ids.y & 0x1000000u) != 0u) col = u_palette[(a_ids.y & 0xFFFFu) % 128u];  // highlighted (--highlight): at every level
     if (id >= u_highlight.x && id < u_highlight.y) col = mix(col, vec3(1.0), u_highlight_amount);
     float alpha = u_draw_alpha;
     if (u_fade > 0.0) {

@@ -8,7 +8,7 @@ layout(location = 0) in vec3 a_pos;      // nucleosome centre, nm
 layout(location = 1) in vec3 a_rot0;     // rows of the template-to-world rotation
 layout(location = 2) in vec3 a_rot1;
 layout(location = 3) in vec3 a_rot2;
-layout(location = 4) in uvec2 a_ids;     // nucleosome index, chromosome index
+layout(location = 4) in uvec2 a_ids;     // nucleosome index, colour (palette index; highlight bit 24)
 
 uniform sampler2D u_template;  // row 0: xyz (nm, template frame), radius; row 1: element colour, nucleotide, base
 uniform sampler2D u_bases;     // base code / 255 per (nucleotide, nucleosome of the scope): reference or template
@@ -23,7 +23,7 @@ uniform uint u_parent_nucleotides;  // nucleotides of the template (its chain co
 uniform uint u_id_base;       // id of item 0 of the scope's first nucleosome
 uniform vec3 u_histone_colours[4];  // protein chains by index mod 4
 uniform float u_histone_alpha;      // coverage of the histone spheres
-uniform int u_colouring;      // 0 single, 1 chromosome, 2 nucleotide, 3 element
+uniform int u_colouring;      // 0 single, 1 chromosome, 2 nucleotide, 3 element, 4 track (the palette, as 1)
 uniform int u_colouring_to;
 uniform float u_colour_mix;
 uniform vec3 u_single;
@@ -48,7 +48,7 @@ flat out vec4 v_colour;
 flat out uvec2 v_ids;
 
 vec3 colour_for(int mode, uint chrom, int element, int base) {
-    if (mode == 1) return u_palette[chrom % 128u];
+    if (mode == 1 || mode == 4) return u_palette[(chrom & 0xFFFFu) % 128u];
     if (mode == 2) return u_base_colours[clamp(base, 0, 5)];
     if (mode == 3) return u_element_colours[clamp(element, 0, 6)];
     return u_single;
@@ -79,6 +79,7 @@ void main() {
         col = colour_for(u_colouring, a_ids.y, element, base);
         if (u_colour_mix > 0.0) col = mix(col, colour_for(u_colouring_to, a_ids.y, element, base), u_colour_mix);  // only while colours change
     }
+    if (!protein && (a_ids.y & 0x1000000u) != 0u) col = u_palette[(a_ids.y & 0xFFFFu) % 128u];  // highlighted (--highlight): at every level
     if (u_fade > 0.0) {
         float from_start = float(a_ids.x - u_scope.x), to_end = float(u_scope.y - 1u - a_ids.x);
         alpha *= smoothstep(0.0, u_fade, from_start) * smoothstep(0.0, u_fade, to_end);

@@ -15,8 +15,9 @@ add_executable(st_tests
   core/plan/plan_test.cpp
   core/molecule/template_test.cpp
   core/frame/frame_test.cpp
-  core/app/app_test.cpp)
-target_link_libraries(st_tests PRIVATE st_app st_frame st_molecule st_io_files st_core st_warnings_base GTest::gtest_main)
+  core/app/app_test.cpp
+  core/track/track_test.cpp)
+target_link_libraries(st_tests PRIVATE st_app st_track st_frame st_molecule st_io_files st_core st_warnings_base GTest::gtest_main)
 target_compile_definitions(st_tests PRIVATE
   ST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
@@ -27,6 +28,10 @@ gtest_discover_tests(st_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_test(NAME cli.end_to_end
   COMMAND ${CMAKE_COMMAND} -E env ST_BIN=$<TARGET_FILE:scaletrotter> ST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data
           ST_STRUCTURES=${PROJECT_SOURCE_DIR}/data/structures bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh)
+# Tracks, highlights and gene tables on the command line (GL-free).
+add_test(NAME cli.tracks
+  COMMAND ${CMAKE_COMMAND} -E env ST_BIN=$<TARGET_FILE:scaletrotter> ST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_track_test.sh)
 # The core may not include graphics or window headers.
 add_test(NAME layering.core_has_no_gl
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.sh ${PROJECT_SOURCE_DIR})

@@ -146,7 +146,7 @@ check params-default 0 "$bin" frame --preset mini --scale 1 --json
 expect_eq params-default-highlight "$(jq -c '[.layers[].highlight_amount | . * 100 | round]' "$tmp/out")" "[22]"
 check params-teaching 0 "$bin" frame --preset mini --scale 1 --json --params teaching
 expect_eq params-teaching-highlight "$(jq -c '[.layers[].highlight_amount | . * 100 | round]' "$tmp/out")" "[30]"
-check params-override 0 "$bin" frame --preset mini --scale 1 --json --params teaching --highlight 0.5
+check params-override 0 "$bin" frame --preset mini --scale 1 --json --params teaching --next-highlight 0.5
 expect_eq params-override-highlight "$(jq -c '[.layers[].highlight_amount | . * 100 | round]' "$tmp/out")" "[50]"
 echo '{"params": {"highlight": 0.4, "fov": 30}}' >"$tmp/p.json"
 check params-file 0 "$bin" frame --preset mini --scale 1 --json --params "$tmp/p.json"

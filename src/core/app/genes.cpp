@@ -1,10 +1,13 @@
 #include "core/app/genes.hpp"
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <cctype>
 #include <fmt/format.h>
 #include <stdexcept>
 
+#include "core/io/error.hpp"
 #include "core/io/text.hpp"
 #include "core/util/embedded_data.hpp"
 
@@ -36,6 +39,42 @@ uint32_t to_u32(std::string_view s, size_t line_no, const char* what) {
     return static_cast<uint32_t>(*v);
 }
 
+uint32_t to_u32_at(std::string_view s, const std::string& file, size_t line_no, const char* what) {
+    const auto v = io::parse_uint(s);
+    if (!v || *v > 0xFFFFFFFFu) throw io::InputError(file, line_no, fmt::format("{} '{}' is not a position", what, s));
+    return static_cast<uint32_t>(*v);
+}
+
+// The value of a GTF attribute (key "value"; ...), or "".
+std::string gtf_attribute(std::string_view attrs, std::string_view key) {
+    size_t at = 0;
+    while ((at = attrs.find(key, at)) != std::string_view::npos) {
+        const bool starts = at == 0 || attrs[at - 1] == ' ' || attrs[at - 1] == ';' || attrs[at - 1] == '\t';
+        size_t v = at + key.size();
+        at = v;
+        if (!starts || v >= attrs.size() || attrs[v] != ' ') continue;
+        while (v < attrs.size() && attrs[v] == ' ') ++v;
+        if (v < attrs.size() && attrs[v] == '"') {
+            const size_t close = attrs.find('"', v + 1);
+            return std::string(attrs.substr(v + 1, (close == std::string_view::npos ? attrs.size() : close) - v - 1));
+        }
+        const size_t end = attrs.find(';', v);
+        return std::string(io::trim(attrs.substr(v, (end == std::string_view::npos ? attrs.size() : end) - v)));
+    }
+    return "";
+}
+
+size_t tab_fields(std::string_view line, std::array<std::string_view, 5>& out) {
+    size_t n = 0;
+    while (n < out.size()) {
+        const size_t tab = line.find('\t');
+        out[n++] = io::trim(line.substr(0, tab));
+        if (tab == std::string_view::npos) break;
+        line.remove_prefix(tab + 1);
+    }
+    return n;
+}
+
 }  // namespace
 
 bool is_grch38(std::string_view assembly) {
@@ -63,21 +102,106 @@ GeneTable GeneTable::parse(std::string_view text) {
         g.rank = static_cast<uint32_t>(t.genes_.size());
         t.genes_.push_back(std::move(g));
     }
-    const auto n = static_cast<uint32_t>(t.genes_.size());
-    t.by_symbol_.resize(n);
-    t.by_position_.resize(n);
-    for (uint32_t i = 0; i < n; ++i) t.by_symbol_[i] = t.by_position_[i] = i;
+    t.index();
+    t.assembly_ = "GRCh38";
+    return t;
+}
+
+void GeneTable::index() {
+    const auto n = static_cast<uint32_t>(genes_.size());
+    by_symbol_.resize(n);
+    by_position_.resize(n);
+    for (uint32_t i = 0; i < n; ++i) by_symbol_[i] = by_position_[i] = i;
     std::vector<std::string> keys(n);
-    for (uint32_t i = 0; i < n; ++i) keys[i] = upper(t.genes_[i].symbol);
+    for (uint32_t i = 0; i < n; ++i) keys[i] = upper(genes_[i].symbol);
     // Equal symbols keep table order, so the most cited one is found first.
-    std::stable_sort(t.by_symbol_.begin(), t.by_symbol_.end(), [&](uint32_t a, uint32_t b) { return keys[a] < keys[b]; });
-    t.symbol_keys_.reserve(n);
-    for (uint32_t i : t.by_symbol_) t.symbol_keys_.push_back(std::move(keys[i]));
-    std::sort(t.by_position_.begin(), t.by_position_.end(), [&](uint32_t a, uint32_t b) {
-        const Gene &x = t.genes_[a], &y = t.genes_[b];
+    std::stable_sort(by_symbol_.begin(), by_symbol_.end(), [&](uint32_t a, uint32_t b) { return keys[a] < keys[b]; });
+    symbol_keys_.reserve(n);
+    for (uint32_t i : by_symbol_) symbol_keys_.push_back(std::move(keys[i]));
+    std::sort(by_position_.begin(), by_position_.end(), [&](uint32_t a, uint32_t b) {
+        const Gene &x = genes_[a], &y = genes_[b];
         return x.chrom != y.chrom ? x.chrom < y.chrom : x.start < y.start;
     });
+}
+
+GeneTable GeneTable::from_genes(std::vector<Gene> genes, std::string assembly) {
+    GeneTable t;
+    t.genes_ = std::move(genes);
+    for (size_t i = 0; i < t.genes_.size(); ++i) t.genes_[i].rank = static_cast<uint32_t>(i);
+    t.assembly_ = std::move(assembly);
+    t.index();
     return t;
+}
+
+GeneTable GeneTable::parse_gtf(std::string_view text, const std::string& name) {
+    std::vector<Gene> genes;
+    std::map<std::string, size_t, std::less<>> by_id;
+    std::string_view line;
+    size_t line_no = 0;
+    while (io::next_line(text, line)) {
+        ++line_no;
+        line = io::trim(line);
+        if (line.empty() || line.front() == '#') continue;
+        const auto f = fields(line, 9);
+        if (f.size() < 9) throw io::InputError(name, line_no, "expected 9 tab-separated GTF columns");
+        const uint32_t start1 = to_u32_at(f[3], name, line_no, "start"), end1 = to_u32_at(f[4], name, line_no, "end");
+        if (start1 == 0 || end1 < start1) throw io::InputError(name, line_no, fmt::format("start {} and end {} are not a 1-based range", start1, end1));
+        const std::string id = gtf_attribute(f[8], "gene_id");
+        if (id.empty()) continue;  // not a gene's row
+        auto it = by_id.find(id);
+        if (it == by_id.end()) {
+            Gene g;
+            g.chrom = std::string(f[0]);
+            g.start = start1 - 1;
+            g.end = end1;
+            g.symbol = gtf_attribute(f[8], "gene_name");
+            if (g.symbol.empty()) g.symbol = id;
+            g.description = gtf_attribute(f[8], "gene_biotype");
+            if (g.description.empty()) g.description = gtf_attribute(f[8], "gene_type");
+            by_id.emplace(id, genes.size());
+            genes.push_back(std::move(g));
+            continue;
+        }
+        Gene& g = genes[it->second];
+        g.start = std::min(g.start, start1 - 1);
+        g.end = std::max(g.end, end1);
+    }
+    if (genes.empty()) throw io::InputError(name, 0, "no gene in the GTF file (no row with a gene_id attribute)");
+    return from_genes(std::move(genes), "");
+}
+
+GeneTable GeneTable::parse_bed(std::string_view text, const std::string& name) {
+    std::vector<Gene> genes;
+    std::string_view line;
+    size_t line_no = 0;
+    while (io::next_line(text, line)) {
+        ++line_no;
+        line = io::trim(line);
+        if (line.empty() || line.front() == '#' || line.starts_with("track") || line.starts_with("browser")) continue;
+        std::array<std::string_view, 5> f{};
+        const size_t n = line.find('\t') != std::string_view::npos ? tab_fields(line, f) : io::split_fields(line, f.data(), f.size());
+        if (n < 4) throw io::InputError(name, line_no, "expected chrom, start, end, name (BED with a name column)");
+        Gene g;
+        g.chrom = std::string(f[0]);
+        g.start = to_u32_at(f[1], name, line_no, "start");
+        g.end = to_u32_at(f[2], name, line_no, "end");
+        if (g.end < g.start) throw io::InputError(name, line_no, fmt::format("end {} is before start {}", g.end, g.start));
+        g.end = std::max(g.end, g.start + 1);
+        g.symbol = std::string(f[3]);
+        genes.push_back(std::move(g));
+    }
+    if (genes.empty()) throw io::InputError(name, 0, "no gene in the BED file");
+    return from_genes(std::move(genes), "");
+}
+
+GeneTable GeneTable::parse_user(std::string_view text, const std::string& name) {
+    std::string_view probe = text, line;
+    while (io::next_line(probe, line)) {
+        line = io::trim(line);
+        if (line.empty() || line.front() == '#' || line.starts_with("track") || line.starts_with("browser")) continue;
+        return fields(line, 9).size() == 9 && line.find("gene_id") != std::string_view::npos ? parse_gtf(text, name) : parse_bed(text, name);
+    }
+    throw io::InputError(name, 0, "no gene in the file (expected GTF or BED with a name column)");
 }
 
 const GeneTable& GeneTable::builtin() {

@@ -36,8 +36,23 @@ public:
     // ('#' comments and the header skipped); throws std::invalid_argument
     // naming the line on a malformed row.
     static GeneTable parse(std::string_view text);
+    // A user's gene table (--genes): GTF (every row with a gene_id extends
+    // that gene's span; its symbol is gene_name, else gene_id; its
+    // description gene_biotype or gene_type) or BED with a name column (the
+    // symbol), by content; throws io::InputError naming `name` and the line.
+    static GeneTable parse_gtf(std::string_view text, const std::string& name);
+    static GeneTable parse_bed(std::string_view text, const std::string& name);
+    static GeneTable parse_user(std::string_view text, const std::string& name);
+    // The genes in table order (the first is found first among equal symbols).
+    static GeneTable from_genes(std::vector<Gene> genes, std::string assembly);
     // The built-in GRCh38 table.
     static const GeneTable& builtin();
+
+    // The table's assembly ("GRCh38" for the built-in one; "" for a user's
+    // table: taken to be the genome's).
+    const std::string& assembly() const { return assembly_; }
+    // Whether the table places genes on a genome of this assembly.
+    bool fits(std::string_view genome_assembly) const { return assembly_.empty() || is_grch38(genome_assembly); }
 
     size_t size() const { return genes_.size(); }
     const std::vector<Gene>& genes() const { return genes_; }
@@ -50,6 +65,8 @@ public:
     std::vector<NearGene> nearest(std::string_view chrom, uint32_t begin, uint32_t end, size_t limit) const;
 
 private:
+    void index();
+    std::string assembly_;
     std::vector<Gene> genes_;              // table order (most cited first)
     std::vector<uint32_t> by_symbol_;      // indices sorted by upper-case symbol
     std::vector<std::string> symbol_keys_; // the upper-case symbols in by_symbol_'s order (made once)

@@ -1,5 +1,6 @@
 #include "core/app/search.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fmt/format.h>
@@ -76,6 +77,8 @@ SearchHit search(std::string_view text, const Genome& g, const GeneTable& genes)
         if (!find_chromosome(g, name, copy))
             throw std::invalid_argument(fmt::format("{} has no copy #{} in this genome", name, copy));
         std::string where = copy_given ? fmt::format("{}#{}", name, copy) : name;
+        hit.copy_given = copy_given;
+        hit.end = g.chromosomes[*find_chromosome(g, name, copy)].length;
         if (colon != std::string_view::npos) {
             std::string_view pos = q.substr(colon + 1);
             int64_t bp = 0;
@@ -83,6 +86,8 @@ SearchHit search(std::string_view text, const Genome& g, const GeneTable& genes)
                 const int64_t a = parse_bp(pos.substr(0, dash)), b = parse_bp(pos.substr(dash + 1));
                 if (b < a) throw std::invalid_argument(fmt::format("'{}': the range ends before it starts", q));
                 bp = (a + b) / 2;
+                hit.begin = static_cast<uint32_t>(std::min<int64_t>(a, hit.end));
+                hit.end = static_cast<uint32_t>(std::min<int64_t>(std::max(b, a + 1), hit.end));
             } else {
                 bp = parse_bp(pos);
             }
@@ -91,6 +96,7 @@ SearchHit search(std::string_view text, const Genome& g, const GeneTable& genes)
                 throw std::invalid_argument(fmt::format("{}:{} is past the end of {} ({} bp)", where, with_commas(static_cast<uint64_t>(bp)),
                                                         name, with_commas(chrom.length)));
             hit.spec.bp = bp;
+            if (pos.find('-') == std::string_view::npos) hit.begin = static_cast<uint32_t>(bp), hit.end = static_cast<uint32_t>(bp + 1);
             where += ":" + with_commas(static_cast<uint64_t>(bp));
         }
         hit.label = where;
@@ -105,7 +111,7 @@ SearchHit search(std::string_view text, const Genome& g, const GeneTable& genes)
         for (const Gene* c : close) hint += (hint.empty() ? "; did you mean " : ", ") + c->symbol;
         throw std::invalid_argument(fmt::format("no chromosome or gene '{}'{}", q, hint));
     }
-    if (!is_grch38(g.assembly))
+    if (!genes.fits(g.assembly))
         throw std::invalid_argument(fmt::format("{} is placed from the GRCh38 gene table, but this genome is {}; type its position instead",
                                                 gene->symbol, g.assembly));
     const std::string cname = chromosome_name(gene->chrom, g);
@@ -118,9 +124,28 @@ SearchHit search(std::string_view text, const Genome& g, const GeneTable& genes)
         throw std::invalid_argument(fmt::format("{} ({}:{}) lies past the end of this genome's {}", gene->symbol, gene->chrom,
                                                 with_commas(gene->start + 1ull), cname));
     hit.spec.bp = gene->start;
+    hit.gene = true;
+    hit.begin = gene->start;
+    hit.end = std::min(gene->end, chrom.length);
     hit.label = fmt::format("{}{}, {}:{}-{}", gene->symbol, gene->description.empty() ? "" : " (" + gene->description + ")", cname,
                             with_commas(gene->start + 1ull), with_commas(gene->end));
     return hit;
+}
+
+Region find_region(std::string_view text, const Genome& g, const GeneTable& genes) {
+    const SearchHit hit = search(text, g, genes);
+    Region r;
+    r.begin = hit.begin;
+    r.end = hit.end;
+    const std::string where = hit.copy_given ? fmt::format("{}#{}", hit.spec.chromosome, hit.spec.copy_index) : hit.spec.chromosome;
+    const uint32_t length = g.chromosomes[*find_chromosome(g, hit.spec.chromosome, hit.spec.copy_index)].length;
+    r.label = hit.gene                                   ? hit.label
+              : hit.begin == 0 && hit.end == length      ? where
+              : hit.end == hit.begin + 1                 ? fmt::format("{}:{}", where, with_commas(hit.begin))
+                                                         : fmt::format("{}:{}-{}", where, with_commas(hit.begin), with_commas(hit.end));
+    r.chromosome = hit.spec.chromosome;
+    r.copy = hit.copy_given ? hit.spec.copy_index : -1;
+    return r;
 }
 
 }  // namespace st::app

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <cstring>
 #include <limits>
 #include <fmt/format.h>
@@ -46,7 +47,33 @@ uint64_t template_key(const molecule::NucleosomeTemplate& t) {
                       bits(a.x), bits(a.y), bits(a.z), bits(t.radius)});
 }
 
-InstanceBlock make_block(const Genome& g, LevelId l, Range r, bool by_loci, uint64_t key) {
+// How this frame colours instances: the chromosomes' entries, or the
+// overlay's track bins per level (made on demand and cached) and highlights.
+struct Colours {
+    const Genome& g;
+    FrameCache& cache;
+    uint64_t gk = 0;
+    bool by_loci = false;
+    const Overlay* overlay = nullptr;  // null when inactive
+    uint64_t overlay_key = 0;
+    HighlightIndex highlights;
+    mutable std::array<std::shared_ptr<const track::LevelBins>, kLevelCount> bins;
+
+    std::shared_ptr<const track::LevelBins> bins_of(LevelId l) const {
+        if (!overlay || !overlay->track || !g.has(l)) return nullptr;
+        auto& b = bins[static_cast<size_t>(l)];
+        if (!b) {
+            const uint64_t key = cache_key({gk, static_cast<uint64_t>(l), overlay->track->identity, overlay->scale_key(), 0x42494e53ull});  // "BINS"
+            b = cache.get<track::LevelBins>(key, [&] { return track::bin_level(g, l, *overlay->track, overlay->scale, kTrackBins); });
+        }
+        return b;
+    }
+    ElementColour of(LevelId l) const {
+        return {g, l, by_loci, overlay != nullptr, bins_of(l).get(), highlights.empty() ? nullptr : &highlights};
+    }
+};
+
+InstanceBlock make_block(const Genome& g, LevelId l, Range r, const ElementColour& colour, uint64_t key) {
     InstanceBlock b;
     b.key = key;
     b.level = l;
@@ -55,8 +82,7 @@ InstanceBlock make_block(const Genome& g, LevelId l, Range r, bool by_loci, uint
     b.items.resize(r.size());
     for (uint32_t i = r.begin; i < r.end; ++i) {
         const Vec3 p = lv.pos[i];
-        b.items[i - r.begin] = {p.x, p.y, p.z, lv.radius_of(i), l == LevelId::Chromosome ? i : lv.parent[i],
-                                palette_index(g, l, i, by_loci)};
+        b.items[i - r.begin] = {p.x, p.y, p.z, lv.radius_of(i), l == LevelId::Chromosome ? i : lv.parent[i], colour(i)};
     }
     return b;
 }
@@ -125,7 +151,7 @@ TemplateTables make_tables(const molecule::NucleosomeTemplate& t, uint64_t key) 
 }
 
 StrandData make_strand(const Genome& g, Range r, const molecule::NucleosomeTemplate& t, const SequenceSource* seq,
-                       bool by_loci, uint64_t key) {
+                       const ElementColour& colour, uint64_t key) {
     StrandData s;
     s.key = key;
     s.nucleosomes = r;
@@ -141,7 +167,7 @@ StrandData make_strand(const Genome& g, Range r, const molecule::NucleosomeTempl
     s.links.level = LevelId::Nucleosome;
     for (const auto& l : molecule::linker_dna(g, r, frames, t, seq))
         s.links.items.push_back({l.pos.x, l.pos.y, l.pos.z, l.radius, l.nucleosome,
-                                 palette_index(g, LevelId::Nucleosome, l.nucleosome, by_loci) | (uint32_t{l.base} << kColourBaseShift)});
+                                 colour(l.nucleosome) | (uint32_t{l.base} << kColourBaseShift)});
     s.links.range = {0, static_cast<uint32_t>(s.links.items.size())};
     return s;
 }
@@ -159,7 +185,7 @@ Ao choose_ao(const plan::Layer& l, const scale::ScaleParams& p, const View& v) {
     return ao;
 }
 
-Layer base_layer(const plan::Layer& pl, const scale::ScaleParams& p, const View& v) {
+Layer base_layer(const plan::Layer& pl, const scale::ScaleParams& p, const View& v, bool track) {
     Layer l;
     l.semantic = pl.semantic;
     l.level = pl.instances;
@@ -167,6 +193,9 @@ Layer base_layer(const plan::Layer& pl, const scale::ScaleParams& p, const View&
     l.colouring = static_cast<Colouring>(pl.colouring);
     l.colouring_to = static_cast<Colouring>(pl.colouring_to);
     l.colour_mix = pl.colour_mix;
+    // A track colours what the chromosomes' colours would.
+    if (track && l.colouring == Colouring::Chromosome) l.colouring = Colouring::Track;
+    if (track && l.colouring_to == Colouring::Chromosome) l.colouring_to = Colouring::Track;
     if (!pl.highlight.empty()) l.highlight = pl.highlight.front();
     l.highlight_amount = pl.highlight_amount;
     l.opacity = pl.opacity;
@@ -177,13 +206,14 @@ Layer base_layer(const plan::Layer& pl, const scale::ScaleParams& p, const View&
     return l;
 }
 
-void add_sphere_layer(const Genome& g, const plan::Layer& pl, bool by_loci, const Frustum& fr, uint64_t gk, FrameCache& cache,
+void add_sphere_layer(const Genome& g, const plan::Layer& pl, const Colours& colours, const Frustum& fr, uint64_t gk, FrameCache& cache,
                       Layer& l, std::vector<PickEntry>& picks) {
     for (const Range& scope : pl.ranges) {
         if (scope.size() == 0) continue;
-        const uint64_t key = cache_key({gk, static_cast<uint64_t>(pl.instances), scope.begin, scope.end, by_loci ? 1u : 0u});
+        const uint64_t key = cache_key({gk, static_cast<uint64_t>(pl.instances), scope.begin, scope.end, colours.by_loci ? 1u : 0u,
+                                        colours.overlay_key});
         SphereDraw d;
-        d.block = cache.get<InstanceBlock>(key, [&] { return make_block(g, pl.instances, scope, by_loci, key); });
+        d.block = cache.get<InstanceBlock>(key, [&] { return make_block(g, pl.instances, scope, colours.of(pl.instances), key); });
         d.runs = visible_runs(g, pl.instances, scope, fr, &d.run_largest_px);
         d.id_base = scope.begin;
         d.mask = pl.mask_by_parent ? MaskId::Parent : MaskId::Self;
@@ -206,18 +236,17 @@ std::shared_ptr<const TemplateTables> tables_for(const Assets& a, FrameCache& ca
 }
 
 // The molecular data of the strand of nucleosomes r, made once and cached.
-std::shared_ptr<const StrandData> strand_for(const Genome& g, Range r, const scale::ScaleParams& p, const Assets& a, uint64_t gk,
+std::shared_ptr<const StrandData> strand_for(const Genome& g, Range r, const Colours& colours, const Assets& a, uint64_t gk,
                                              FrameCache& cache) {
     const molecule::NucleosomeTemplate& t = *a.nucleosome_template;
     const uint64_t seq_key = a.sequence ? cache_key({std::hash<std::string>{}(a.sequence->id())}) : 0;
-    const bool by_loci = p.loci_colouring > 0.5;
-    const uint64_t sk = cache_key({gk, template_key(t), seq_key, r.begin, r.end, by_loci ? 1u : 0u});
-    return cache.get<StrandData>(sk, [&] { return make_strand(g, r, t, a.sequence, by_loci, sk); });
+    const uint64_t sk = cache_key({gk, template_key(t), seq_key, r.begin, r.end, colours.by_loci ? 1u : 0u, colours.overlay_key});
+    return cache.get<StrandData>(sk, [&] { return make_strand(g, r, t, a.sequence, colours.of(LevelId::Nucleosome), sk); });
 }
 
 // The camera moved sideways onto the focus nucleosome's frontmost nucleotide
 // (seen along the focus's line of sight), by the plan's onto_nucleotide.
-plan::Camera onto_nucleotide(const Genome& g, const plan::RenderPlan& plan, const scale::ScaleParams& p, const Assets& a,
+plan::Camera onto_nucleotide(const Genome& g, const plan::RenderPlan& plan, const Colours& colours, const Assets& a,
                              uint64_t gk, FrameCache& cache) {
     plan::Camera cam = plan.camera;
     const plan::Focus& f = plan.focus;
@@ -227,7 +256,7 @@ plan::Camera onto_nucleotide(const Genome& g, const plan::RenderPlan& plan, cons
         if (l.needs_template && !l.ranges.empty() && *f.nucleosome >= l.ranges[0].begin && *f.nucleosome < l.ranges[0].end) tl = &l;
     if (!tl) return cam;
     const auto tables = tables_for(a, cache);
-    const auto strand = strand_for(g, tl->ranges[0], p, a, gk, cache);
+    const auto strand = strand_for(g, tl->ranges[0], colours, a, gk, cache);
     const auto& m = strand->rotations[*f.nucleosome - strand->nucleosomes.begin];
     // Frontmost as the camera looks (its direction is fixed from the
     // nucleosomes level on, for a given azimuth and elevation). Only the
@@ -251,13 +280,13 @@ plan::Camera onto_nucleotide(const Genome& g, const plan::RenderPlan& plan, cons
     return cam;
 }
 
-void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::ScaleParams& p, const Assets& a,
+void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::ScaleParams& p, const Colours& colours, const Assets& a,
                         const Frustum& fr, uint64_t gk, FrameCache& cache, Layer& l, std::vector<PickEntry>& picks) {
     if (pl.ranges.empty() || pl.ranges[0].size() == 0) return;
     const Range r = pl.ranges[0];
-    const bool by_loci = p.loci_colouring > 0.5;
+    const ElementColour colour = colours.of(LevelId::Nucleosome);
     auto tables = tables_for(a, cache);
-    auto strand = strand_for(g, r, p, a, gk, cache);
+    auto strand = strand_for(g, r, colours, a, gk, cache);
 
     TemplateDraw d;
     d.tables = tables;
@@ -301,7 +330,7 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
             n.pos[0] = pos[i].x, n.pos[1] = pos[i].y, n.pos[2] = pos[i].z;
             std::copy(strand->rotations[i - r.begin].begin(), strand->rotations[i - r.begin].end(), n.rot);
             n.nucleosome = i;
-            n.colour = palette_index(g, LevelId::Nucleosome, i, by_loci);
+            n.colour = colour(i);
             t.visible.push_back(n);
             t.largest_px.push_back(static_cast<float>(std::min(1e30, fr.largest_px(pos[i], tables->radius, largest))));
             t.typical_px.push_back(static_cast<float>(std::min(1e30, fr.axis_px(pos[i], typical))));
@@ -363,6 +392,31 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
     }
 }
 
+// The track as the legend shows it: at the level of the layer this point
+// of the journey shows, else of the last layer coloured by the track;
+// nullopt when no layer is.
+std::optional<TrackShown> track_shown(const Frame& f, const plan::RenderPlan& plan, const Overlay& o, const Colours& colours) {
+    const Layer* chosen = nullptr;
+    for (const Layer& l : f.layers)
+        if ((l.colouring == Colouring::Track || l.colouring_to == Colouring::Track) && (!chosen || chosen->semantic != plan.level))
+            chosen = &l;
+    if (!chosen) return std::nullopt;
+    TrackShown t;
+    t.name = o.track->name;
+    t.unit = o.track->unit;
+    t.source = o.track->source;
+    t.colour_map = o.colour_map;
+    t.colours = o.track->kind == track::TrackKind::Colours;
+    t.scale = o.scale;
+    t.level = chosen->level;
+    if (auto b = colours.bins_of(chosen->level)) {
+        t.lo = b->lo, t.hi = b->hi;
+        t.covered = b->covered;
+        t.elements = b->bin.size();
+    }
+    return t;
+}
+
 }  // namespace
 
 uint64_t Layer::instances() const {
@@ -408,8 +462,10 @@ Frame build_frame(const Genome& g, const plan::RenderPlan& plan, const scale::Sc
                   Viewport viewport, FrameCache& cache) {
     Frame f;
     const uint64_t gk = genome_key(g);
-    f.view = make_view(onto_nucleotide(g, plan, params, assets, gk, cache), viewport);
-    f.theme = make_theme(g);
+    const Overlay* overlay = assets.overlay && assets.overlay->active() ? assets.overlay : nullptr;
+    Colours colours{g, cache, gk, params.loci_colouring > 0.5, overlay, overlay ? overlay->key() : 0, highlight_index(g, overlay), {}};
+    f.view = make_view(onto_nucleotide(g, plan, colours, assets, gk, cache), viewport);
+    f.theme = make_theme(g, overlay);
     if (assets.nucleosome_template) {
         // What a nucleotide standing in for its sub-pixel atoms looks like: its atoms' colours averaged.
         const auto tables = tables_for(assets, cache);
@@ -425,6 +481,11 @@ Frame build_frame(const Genome& g, const plan::RenderPlan& plan, const scale::Sc
     }
     f.notes = plan.notes;
     f.generated = plan.generated;
+    const bool track = overlay && overlay->track;
+    if (track)
+        if (auto note = track::unmatched_note(g, *overlay->track); !note.empty()) f.notes.push_back(note);
+    if (overlay)
+        for (const auto& h : overlay->highlights) f.highlights.push_back(h.label);
     const Frustum frustum(f.view);
     std::vector<int> index_of(plan.layers.size(), -1);  // plan layer -> frame layer
     for (size_t i = 0; i < plan.layers.size(); ++i) {
@@ -433,15 +494,18 @@ Frame build_frame(const Genome& g, const plan::RenderPlan& plan, const scale::Sc
             f.notes.push_back(fmt::format("{}: not drawn, needs the nucleosome template", scale::info(pl.semantic).name));
             continue;
         }
-        Layer l = base_layer(pl, params, f.view);
+        Layer l = base_layer(pl, params, f.view, track);
+        if (l.colouring == Colouring::Track || l.colouring_to == Colouring::Track)
+            if (auto b = colours.bins_of(l.level)) l.track_lo = b->lo, l.track_hi = b->hi;
         if (pl.mask_layer >= 0 && pl.mask_layer < static_cast<int>(i)) l.masked_by = index_of[static_cast<size_t>(pl.mask_layer)];
         std::vector<PickEntry> picks;
-        if (pl.needs_template) add_template_layer(g, pl, params, assets, frustum, gk, cache, l, picks);
-        else add_sphere_layer(g, pl, params.loci_colouring > 0.5, frustum, gk, cache, l, picks);
+        if (pl.needs_template) add_template_layer(g, pl, params, colours, assets, frustum, gk, cache, l, picks);
+        else add_sphere_layer(g, pl, colours, frustum, gk, cache, l, picks);
         index_of[i] = static_cast<int>(f.layers.size());
         f.layers.push_back(std::move(l));
         f.pick_table.push_back(std::move(picks));
     }
+    if (track) f.track = track_shown(f, plan, *overlay, colours);
     return f;
 }
 

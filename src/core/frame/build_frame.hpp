@@ -8,6 +8,7 @@
 
 #include "core/frame/cache.hpp"
 #include "core/frame/frame.hpp"
+#include "core/frame/overlay.hpp"
 #include "core/plan/plan.hpp"
 #include "core/scale/params.hpp"
 
@@ -23,6 +24,7 @@ using SequenceSource = molecule::SequenceSource;
 struct Assets {
     const molecule::NucleosomeTemplate* nucleosome_template = nullptr;
     const SequenceSource* sequence = nullptr;  // null: the template's own sequence
+    const Overlay* overlay = nullptr;          // a track and highlights over the genome's colours; null: none
 };
 
 Frame build_frame(const Genome& g, const plan::RenderPlan& plan, const scale::ScaleParams& params, const Assets& assets,

@@ -1,6 +1,10 @@
 #include "core/frame/colours.hpp"
 
 #include <algorithm>
+#include <cstring>
+#include <functional>
+
+#include "core/frame/cache.hpp"
 
 namespace st::frame {
 
@@ -40,6 +44,77 @@ uint32_t palette_index(const Genome& g, LevelId l, uint32_t i, bool by_loci) {
     const uint32_t c = chromosome_of(g, l, i);
     const bool shade = by_loci && l >= LevelId::Locus && (ancestor(g, l, i, LevelId::Locus) & 1u);
     return 2 * c + (shade ? 1 : 0);
+}
+
+namespace {
+uint64_t double_bits(double d) {
+    uint64_t u = 0;
+    std::memcpy(&u, &d, sizeof u);
+    return u;
+}
+uint64_t float_bits(float f) {
+    uint32_t u = 0;
+    std::memcpy(&u, &f, sizeof u);
+    return u;
+}
+}  // namespace
+
+uint64_t Overlay::key() const {
+    if (!active()) return 0;
+    uint64_t k = cache_key({track ? track->identity : 0, scale_key(), float_bits(highlight_colour.r), float_bits(highlight_colour.g),
+                            float_bits(highlight_colour.b)});
+    for (const Rgb& c : map) k = cache_key({k, float_bits(c.r), float_bits(c.g), float_bits(c.b)});
+    for (const auto& h : highlights)
+        k = cache_key({k, std::hash<std::string>{}(h.chromosome), static_cast<uint64_t>(h.copy + 1), h.begin, h.end});
+    return k;
+}
+
+uint64_t Overlay::scale_key() const { return cache_key({scale.absolute ? 1u : 0u, double_bits(scale.lo), double_bits(scale.hi)}); }
+
+bool HighlightIndex::covers(uint32_t chrom, Range r) const {
+    if (chrom >= by_chrom.size()) return false;
+    for (const Range& h : by_chrom[chrom])
+        if (h.begin < r.end && r.begin < h.end) return true;
+    return false;
+}
+
+HighlightIndex highlight_index(const Genome& g, const Overlay* o) {
+    HighlightIndex hi;
+    if (!o || o->highlights.empty()) return hi;
+    hi.by_chrom.resize(g.chromosomes.size());
+    for (const auto& h : o->highlights)
+        for (uint32_t c = 0; c < g.chromosomes.size(); ++c)
+            if (g.chromosomes[c].name == h.chromosome && (h.copy < 0 || g.chromosomes[c].copy_index == h.copy))
+                hi.by_chrom[c].push_back({h.begin, std::max(h.end, h.begin + 1)});
+    return hi;
+}
+
+uint32_t ElementColour::operator()(uint32_t i) const {
+    if (highlights && !highlights->empty() && highlights->covers(chromosome_of(g, level, i), genomic_range(g, level, i)))
+        return kHighlightIndex | kColourHighlight;
+    if (bins) return bins->bin[i] == track::kMissingBin ? kMissingIndex : bins->bin[i];
+    const uint32_t c = palette_index(g, level, i, by_loci);
+    return overlay ? c % kTrackBins : c;
+}
+
+Theme make_theme(const Genome& g, const Overlay* o) {
+    Theme t = make_theme(g);
+    if (!o || !o->active()) return t;
+    std::vector<Rgb> p(kPaletteSize, kMissingColour);
+    if (o->track && o->track->kind == track::TrackKind::Colours) {
+        const auto colours = track::track_colours(*o->track, kTrackBins);
+        for (size_t k = 0; k < colours.size(); ++k)
+            p[k] = {((colours[k] >> 16) & 255u) / 255.f, ((colours[k] >> 8) & 255u) / 255.f, (colours[k] & 255u) / 255.f};
+    } else if (o->track) {
+        for (size_t k = 0; k < kTrackBins && k < o->map.size(); ++k) p[k] = o->map[k];
+    } else {
+        // Highlights alone: the chromosome entries, wrapped below kTrackBins as palette indices are.
+        for (size_t k = 0; k < t.palette.size(); ++k) p[k % kTrackBins] = t.palette[k];
+    }
+    p[kMissingIndex] = kMissingColour;
+    p[kHighlightIndex] = o->highlight_colour;
+    t.palette = std::move(p);
+    return t;
 }
 
 uint8_t element_colour_index(uint8_t z) {

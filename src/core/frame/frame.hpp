@@ -8,11 +8,13 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/model/genome.hpp"
 #include "core/scale/semantic.hpp"
+#include "core/track/aggregate.hpp"
 
 namespace st::frame {
 
@@ -48,6 +50,11 @@ struct SphereInstance {
                           // by loci); bits 16-23: base code of linker DNA (nucleotide colouring)
 };
 inline constexpr uint32_t kColourBaseShift = 16;
+// Bit 24 of a colour (SphereInstance, NucleosomeInstance): a highlighted
+// element, drawn in its palette entry (kHighlightIndex) whatever the
+// layer's colouring, at every level.
+inline constexpr uint32_t kColourHighlight = 1u << 24;
+inline constexpr uint32_t kColourIndexMask = 0xFFFFu;
 static_assert(sizeof(SphereInstance) == 24);
 
 // Instances of one level over one scope, made once and shared by frames
@@ -152,12 +159,37 @@ struct TemplateDraw {
     Fade fade;                         // in nucleosome indices
 };
 
+// The palette as the shaders hold it (kPaletteSize entries). Without an
+// overlay it is the chromosomes' (2 per chromosome index). With a track,
+// [0, kTrackBins) are the colour map's bins (or a colour track's colours),
+// kMissingIndex the colour of elements the track does not cover; with
+// highlights, kHighlightIndex is the highlight colour (chromosome entries
+// then wrap at kTrackBins).
+inline constexpr uint32_t kPaletteSize = 128;
+inline constexpr uint32_t kTrackBins = 126;
+inline constexpr uint32_t kMissingIndex = 126;
+inline constexpr uint32_t kHighlightIndex = 127;
+inline constexpr Rgb kMissingColour{190 / 255.f, 190 / 255.f, 190 / 255.f};
+
+// What the frame shows of the track: at the level the point of the journey
+// shows (the legend's range).
+struct TrackShown {
+    std::string name, unit, source, colour_map;
+    bool colours = false;      // a colour track (itemRgb): no colour scale
+    LevelId level = LevelId::Chromosome;
+    double lo = 0, hi = 0;     // values at the colour map's ends
+    track::ScaleSpec scale;
+    size_t covered = 0, elements = 0;
+};
+
 // Colours as data (Mol*'s colour themes): the shaders index these tables.
-enum class Colouring : uint8_t { Single, Chromosome, Nucleotide, Element };
+// Track: the palette as Chromosome, holding the colour map's bins.
+enum class Colouring : uint8_t { Single, Chromosome, Nucleotide, Element, Track };
 struct Theme {
     Rgb single;                      // the nucleus
     std::vector<Rgb> palette;        // 2 per chromosome index c (copies resolved): 2c its colour, 2c+1 its
-                                     // alternate-locus shade (colour by loci)
+                                     // alternate-locus shade (colour by loci); with an overlay, kPaletteSize
+                                     // entries as overlay.hpp lays them out
     std::array<Rgb, 6> bases{};      // A, C, G, T, N, histone protein
     std::array<Rgb, 7> elements{};   // C, N, O, P, S, other; [kDnaMeanColour]: the template's DNA atoms averaged
                                      // (a nucleotide standing in for its sub-pixel atoms)
@@ -184,6 +216,7 @@ struct Layer {
     float colour_mix = 0;
     Range highlight;            // ids drawn lighter (the next focus)
     float highlight_amount = 0;
+    double track_lo = 0, track_hi = 0;  // Track colouring: the values of the colour map's ends at this level
     float opacity = 1;
     float flatten = 0;
     int masked_by = -1;         // index of an earlier layer; draw only over its matching ids
@@ -214,6 +247,8 @@ struct Frame {
     std::vector<std::vector<PickEntry>> pick_table;  // per layer
     std::vector<std::string> notes;        // what is not drawn, and why
     std::string generated;                 // the picture shows generated detail: what (a caption line), or ""
+    std::optional<TrackShown> track;       // the track shown, at the level of this point of the journey
+    std::vector<std::string> highlights;   // the regions drawn in the highlight colour
     uint64_t instances() const;
 };
 

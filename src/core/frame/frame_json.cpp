@@ -1,6 +1,9 @@
 #include "core/frame/frame_json.hpp"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
+
+#include "core/frame/overlay.hpp"
 
 namespace st::frame {
 namespace {
@@ -10,7 +13,7 @@ using nlohmann::json;
 json rgb(Rgb c) { return {c.r, c.g, c.b}; }
 json range(Range r) { return {r.begin, r.end}; }
 const char* name(Colouring c) {
-    static const char* n[] = {"single", "chromosome", "nucleotide", "element"};
+    static const char* n[] = {"single", "chromosome", "nucleotide", "element", "track"};
     return n[static_cast<int>(c)];
 }
 const char* name(MaskId m) {
@@ -52,7 +55,9 @@ std::string to_json(const Frame& f, const Genome& g) {
                  {"near_nm", v.near_nm}, {"far_nm", v.far_nm}, {"fov_y_deg", v.fov_y_deg},
                  {"viewport", {v.width, v.height}}, {"focus_distance_nm", v.focus_distance_nm}};
     json palette = json::array();
-    for (size_t i = 0; i + 1 < f.theme.palette.size(); i += 2) {
+    const bool overlay = f.track || !f.highlights.empty();
+    const size_t chromosome_entries = f.track ? 0 : overlay ? std::min<size_t>(kTrackBins, 2 * g.chromosomes.size()) : f.theme.palette.size();
+    for (size_t i = 0; i + 1 < chromosome_entries; i += 2) {
         const size_t c = i / 2;
         palette.push_back({{"chromosome", c < g.chromosomes.size() ? g.chromosomes[c].name : ""},
                            {"copy_index", c < g.chromosomes.size() ? g.chromosomes[c].copy_index : 0},
@@ -64,6 +69,21 @@ std::string to_json(const Frame& f, const Genome& g) {
     for (const Rgb& c : f.theme.elements) elements.push_back(rgb(c));
     j["theme"] = {{"single", rgb(f.theme.single)}, {"palette", palette}, {"bases_ACGTN_protein", bases},
                   {"elements_CNOPS_other", elements}, {"outline", rgb(f.theme.outline)}, {"background", rgb(f.theme.background)}};
+    if (f.track) {
+        const TrackShown& t = *f.track;
+        json map = json::array();
+        for (size_t k = 0; k < kTrackBins && k < f.theme.palette.size(); ++k) map.push_back(rgb(f.theme.palette[k]));
+        j["track"] = {{"name", t.name}, {"unit", t.unit}, {"source", t.source}, {"kind", t.colours ? "colours" : "values"},
+                      {"colour_map", t.colours ? json(nullptr) : json(t.colour_map)}, {"level", std::string(level_name(t.level))},
+                      {"range", {t.lo, t.hi}},
+                      {"scale", {{t.scale.absolute ? "values" : "percentiles", {t.scale.lo, t.scale.hi}}}},
+                      {"covered_elements", t.covered}, {"elements", t.elements},
+                      {"palette", map}, {"missing_rgb", rgb(f.theme.palette[kMissingIndex])}};
+    } else {
+        j["track"] = nullptr;
+    }
+    j["highlights"] = f.highlights;
+    if (overlay && f.theme.palette.size() > kHighlightIndex) j["highlight_rgb"] = rgb(f.theme.palette[kHighlightIndex]);
     j["layers"] = json::array();
     for (size_t i = 0; i < f.layers.size(); ++i) {
         const Layer& l = f.layers[i];
@@ -79,6 +99,8 @@ std::string to_json(const Frame& f, const Genome& g) {
                                {"colouring", name(l.colouring)},
                                {"colouring_to", name(l.colouring_to)},
                                {"colour_mix", l.colour_mix},
+                               {"track_range", l.colouring == Colouring::Track || l.colouring_to == Colouring::Track
+                                                   ? json{l.track_lo, l.track_hi} : json(nullptr)},
                                {"highlight", range(l.highlight)},
                                {"highlight_amount", l.highlight_amount},
                                {"opacity", l.opacity},

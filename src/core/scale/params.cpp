@@ -4,6 +4,11 @@
 
 namespace st::scale {
 
+std::string option_name(const ParamSpec& spec) {
+    const std::string name = spec.name;
+    return name == "highlight" ? "next-highlight" : name;
+}
+
 const std::vector<ParamSpec>& param_specs() {
     static const std::vector<ParamSpec> specs = {
         {"flatten-begin", "embedding: where S(N) starts to flatten", &ScaleParams::flatten_begin, 0, 1},

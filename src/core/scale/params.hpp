@@ -51,6 +51,9 @@ struct ParamSpec {
 };
 
 const std::vector<ParamSpec>& param_specs();
+// The command-line option of a parameter, without "--": its name, but
+// "next-highlight" for "highlight" (--highlight names regions to highlight).
+std::string option_name(const ParamSpec& spec);
 // Checks every parameter against its range and the phase order; "" or the problem.
 std::string check(const ScaleParams& p);
 
