@@ -51,7 +51,8 @@ foreach(h epoxy/gl.h GL/gl.h GLES3/gl3.h EGL/egl.h GLFW/glfw3.h imgui.h)
     PASS_REGULAR_EXPRESSION "ScaleTrotter layering: <${h}> included from src/core" RESOURCE_LOCK build_dir)
 endforeach()
 # The libraries a browser build links call no POSIX file function and no htslib.
-set(ST_BROWSER_LIBS $<TARGET_FILE:st_core> $<TARGET_FILE:st_formats> $<TARGET_FILE:st_template_io> $<TARGET_FILE:st_molecule>)
+set(ST_BROWSER_LIBS $<TARGET_FILE:st_core> $<TARGET_FILE:st_formats> $<TARGET_FILE:st_template_io> $<TARGET_FILE:st_molecule>
+                    $<TARGET_FILE:st_track>)
 if(TARGET st_frame)
   list(APPEND ST_BROWSER_LIBS $<TARGET_FILE:st_frame> $<TARGET_FILE:st_app>)
 endif()

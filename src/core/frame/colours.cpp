@@ -104,7 +104,8 @@ Theme make_theme(const Genome& g, const Overlay* o) {
     if (o->track && o->track->kind == track::TrackKind::Colours) {
         const auto colours = track::track_colours(*o->track, kTrackBins);
         for (size_t k = 0; k < colours.size(); ++k)
-            p[k] = {((colours[k] >> 16) & 255u) / 255.f, ((colours[k] >> 8) & 255u) / 255.f, (colours[k] & 255u) / 255.f};
+            p[k] = {static_cast<float>((colours[k] >> 16) & 255u) / 255.f, static_cast<float>((colours[k] >> 8) & 255u) / 255.f,
+                    static_cast<float>(colours[k] & 255u) / 255.f};
     } else if (o->track) {
         for (size_t k = 0; k < kTrackBins && k < o->map.size(); ++k) p[k] = o->map[k];
     } else {

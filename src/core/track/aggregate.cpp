@@ -8,11 +8,17 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <tuple>
 
 namespace st::track {
 namespace {
 
 constexpr size_t kNamedInNote = 3;  // chromosome names a note lists
+// A level's colour-scale percentiles are taken from the means of at most
+// this many of its elements (an even stride through them): a 30 M nucleosome level's ends
+// come out within a thousandth of a percentile of the exact ones.
+constexpr size_t kPercentileSample = size_t{1} << 21;
+
 
 // Cumulative value x bp and covered bp at each interval boundary of one chromosome.
 struct Prefix {
@@ -34,8 +40,30 @@ std::pair<size_t, size_t> overlapping(const ChromIntervals& c, uint32_t a, uint3
     return {i, std::max(i, j)};
 }
 
-float mean_over(const ChromIntervals& c, const Prefix& p, uint32_t a, uint32_t b) {
-    const auto [i, j] = overlapping(c, a, b);
+// Where the last query's overlap began and ended: elements come in genomic
+// order, so the next query usually moves these forward by a step or two.
+struct Cursor {
+    size_t i = 0, j = 0;
+    uint32_t a = 0, b = 0;
+};
+
+// overlapping(c, a, b), walking on from the cursor while queries go forward.
+std::pair<size_t, size_t> overlapping_from(const ChromIntervals& c, uint32_t a, uint32_t b, Cursor& k) {
+    constexpr size_t kWalk = 8;  // steps before a binary search pays
+    if (a < k.a || b < k.b) k = {};
+    size_t i = k.i, steps = 0;
+    while (i < c.size() && c.end[i] <= a && steps++ < kWalk) ++i;
+    if (i < c.size() && c.end[i] <= a) i = static_cast<size_t>(std::upper_bound(c.end.begin() + static_cast<ptrdiff_t>(i), c.end.end(), a) - c.end.begin());
+    size_t j = std::max(i, k.j);
+    steps = 0;
+    while (j < c.size() && c.start[j] < b && steps++ < kWalk) ++j;
+    if (j < c.size() && c.start[j] < b) j = static_cast<size_t>(std::lower_bound(c.start.begin() + static_cast<ptrdiff_t>(j), c.start.end(), b) - c.start.begin());
+    k = {i, j, a, b};
+    return {i, j};
+}
+
+float mean_over(const ChromIntervals& c, const Prefix& p, uint32_t a, uint32_t b, Cursor& cursor) {
+    const auto [i, j] = overlapping_from(c, a, b, cursor);
     if (i == j) return std::numeric_limits<float>::quiet_NaN();
     double sum = p.sum[j] - p.sum[i];
     int64_t cov = static_cast<int64_t>(p.covered[j] - p.covered[i]);
@@ -93,19 +121,36 @@ std::vector<uint32_t> track_colours(const Track& t, uint32_t limit) {
     return out;
 }
 
+namespace {
+
+// Calls f(i, mean) for every stride-th element of level l that the track covers.
+template <class F>
+void visit_means(const Genome& g, LevelId l, const Track& t, size_t stride, F&& f) {
+    std::map<const ChromIntervals*, Prefix> prefixes;
+    size_t n = 0;
+    for_each_element(g, l, t, [&](const ChromIntervals* ci, uint32_t, Range r) {
+        if (!ci || ci->size() == 0) {
+            n += r.size();
+            return;
+        }
+        auto it = prefixes.find(ci);
+        if (it == prefixes.end()) it = prefixes.emplace(ci, Prefix(*ci)).first;
+        Cursor cursor;
+        for (uint32_t i = r.begin; i < r.end; ++i) {
+            if (n++ % stride != 0) continue;
+            const Range gr = genomic_range(g, l, i);
+            const float m = mean_over(*ci, it->second, gr.begin, gr.end, cursor);
+            if (std::isfinite(m)) f(i, m);
+        }
+    });
+}
+
+}  // namespace
+
 std::vector<float> level_means(const Genome& g, LevelId l, const Track& t) {
     std::vector<float> out(g.has(l) ? g.level(l).size() : 0, std::numeric_limits<float>::quiet_NaN());
     if (t.kind != TrackKind::Values) return out;
-    std::map<const ChromIntervals*, Prefix> prefixes;
-    for_each_element(g, l, t, [&](const ChromIntervals* ci, uint32_t, Range r) {
-        if (!ci || ci->size() == 0) return;
-        auto it = prefixes.find(ci);
-        if (it == prefixes.end()) it = prefixes.emplace(ci, Prefix(*ci)).first;
-        for (uint32_t i = r.begin; i < r.end; ++i) {
-            const Range gr = genomic_range(g, l, i);
-            out[i] = mean_over(*ci, it->second, gr.begin, gr.end);
-        }
-    });
+    visit_means(g, l, t, 1, [&](uint32_t i, float m) { out[i] = m; });
     return out;
 }
 
@@ -182,17 +227,24 @@ LevelBins bin_level(const Genome& g, LevelId l, const Track& t, const ScaleSpec&
         }
         return out;
     }
-    const auto v = level_means(g, l, t);
-    out.lo = s.absolute ? s.lo : percentile(v, s.lo);
-    out.hi = s.absolute ? s.hi : percentile(v, s.hi);
-    out.bin.resize(v.size(), kMissingBin);
-    const double span = out.hi - out.lo;
-    for (size_t i = 0; i < v.size(); ++i) {
-        if (!std::isfinite(v[i])) continue;
-        ++out.covered;
-        const double u = span > 0 ? (v[i] - out.lo) / span : 0.5;
-        out.bin[i] = static_cast<uint8_t>(std::clamp(std::floor(u * out.bins), 0.0, static_cast<double>(out.bins - 1)));
+    // The ends from a stride sample of the elements' means, then each element's bin in one more pass (no array of means).
+    const size_t n = g.has(l) ? g.level(l).size() : 0;
+    if (s.absolute) {
+        out.lo = s.lo, out.hi = s.hi;
+    } else {
+        std::vector<float> sample;
+        const size_t stride = std::max<size_t>(1, (n + kPercentileSample - 1) / kPercentileSample);
+        visit_means(g, l, t, stride, [&](uint32_t, float m) { sample.push_back(m); });
+        out.lo = percentile(sample, s.lo);
+        out.hi = percentile(sample, s.hi);
     }
+    out.bin.assign(n, kMissingBin);
+    const double span = out.hi - out.lo, scale = span > 0 ? out.bins / span : 0.0, top = out.bins - 1;
+    const auto middle = static_cast<uint8_t>(out.bins / 2);
+    visit_means(g, l, t, 1, [&](uint32_t i, float m) {
+        ++out.covered;
+        out.bin[i] = span > 0 ? static_cast<uint8_t>(std::clamp(std::floor((m - out.lo) * scale), 0.0, top)) : middle;
+    });
     return out;
 }
 

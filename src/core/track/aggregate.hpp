@@ -34,7 +34,8 @@ double percentile(std::span<const float> values, double p);
 std::string unmatched_note(const Genome& g, const Track& t);
 
 // How values map onto the colour scale: the values at two percentiles of
-// the level's element values (default 2 and 98), or two absolute values.
+// the level's element values (default 2 and 98; from an even stride sample
+// of at most 2 M of them), or two absolute values.
 struct ScaleSpec {
     bool absolute = false;
     double lo = 2, hi = 98;
