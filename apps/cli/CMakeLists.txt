@@ -2,10 +2,16 @@
 # st_cli_common: what the commands and the viewer share: the one option
 # vocabulary (options, view_options), the built-in genome with progress,
 # the assets, the headless scene.
-add_library(st_cli_common STATIC options.cpp view_options.cpp assets.cpp builtin.cpp progress.cpp scene.cpp)
+add_library(st_cli_common STATIC options.cpp view_options.cpp overlay_options.cpp assets.cpp builtin.cpp progress.cpp scene.cpp)
 target_include_directories(st_cli_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(st_cli_common PUBLIC st_core st_io_files st_molecule st_frame st_render CLI11::CLI11 spdlog::spdlog
+target_link_libraries(st_cli_common PUBLIC st_core st_io_files st_molecule st_frame st_track st_app st_render CLI11::CLI11 spdlog::spdlog
                       PRIVATE st_warnings nlohmann_json::nlohmann_json)
+
+# The track's colour maps and colour bar (src/core/plot) where the build has them.
+if(TARGET st_plot)
+  target_link_libraries(st_cli_common PUBLIC st_plot)
+  target_compile_definitions(st_cli_common PRIVATE ST_HAVE_PLOT=1)
+endif()
 
 add_executable(scaletrotter main.cpp commands.cpp render_commands.cpp summary.cpp)
 target_link_libraries(scaletrotter PRIVATE st_cli_common st_app st_warnings nlohmann_json::nlohmann_json)

@@ -25,6 +25,8 @@ public:
     SceneAssets(const SceneAssets&) = delete;  // assets_ points into this object
     SceneAssets& operator=(const SceneAssets&) = delete;
     const frame::Assets& get() const { return assets_; }
+    // The track and highlights drawn over the genome's colours (null: none); not owned.
+    void set_overlay(const frame::Overlay* o) { assets_.overlay = o; }
 
 private:
     molecule::NucleosomeTemplate own_template_;

@@ -46,6 +46,7 @@ void add_plan(CLI::App& app, Action& action) {
         const double s = parse_scale(*scale_text);
         action = [v, s, json] {
             const Genome g = load_source(v->source);
+            const auto extras = load_extras(g, *v);  // checked here too; a plan does not depend on them
             const auto p = plan::build_plan(g, s, v->offset, focus_for(g, *v), v->params);
             if (*json) {
                 std::cout << plan::to_json(p, g) << "\n";
@@ -169,13 +170,18 @@ void add_render(CLI::App& app, Action& action) {
         parse_size(*size, w, h);
         action = [v, s, w, h, out, repeat, json] {
             const Genome g = load_source(v->source);
+            const auto extras = load_extras(g, *v);
             const auto p = plan::build_plan(g, s, v->offset, focus_for(g, *v), v->params);
             if (p.blank()) throw std::runtime_error(blank_message(g, p));
             Scene scene(g, v->template_file, v->fasta_file, w, h);
+            scene.set_overlay(&extras->overlay);
             const auto stats = scene.draw(p, v->params);
             for (const auto& n : scene.last_frame().notes) spdlog::warn("{}", n);
             auto img = scene.renderer().read_image();
-            if (v->caption) frame::burn_caption(img.rgba, img.width, img.height, scene.last_frame().generated);
+            if (v->caption) {
+                burn_legend(img.rgba, img.width, img.height, scene.last_frame());
+                frame::burn_caption(img.rgba, img.width, img.height, scene.last_frame().generated);
+            }
             if (!out->empty()) {
                 io::write_png(*out, img.width, img.height, img.rgba);
                 spdlog::info("wrote {} ({}x{}, scale {:.2f} = {}, {} spheres)", *out, w, h, p.scale, scale::info(p.level).name,
@@ -218,6 +224,7 @@ void add_tour(CLI::App& app, Action& action) {
         if (video && (w % 2 || h % 2)) throw CLI::ValidationError("--size", "video frames need an even width and height");
         action = [=] {
             const Genome g = load_source(v->source);
+            const auto extras = load_extras(g, *v);
             const plan::Focus focus = focus_for(g, *v);
             std::optional<app::CameraPath> camera_path;
             if (!path->empty()) {
@@ -228,6 +235,7 @@ void add_tour(CLI::App& app, Action& action) {
                 }
             }
             Scene scene(g, v->template_file, v->fasta_file, w, h);
+            scene.set_overlay(&extras->overlay);
             render::Renderer& r = scene.renderer();
             const int frames = std::max(1, static_cast<int>(std::lround(*seconds * *fps)));
             FILE* pipe = nullptr;
@@ -257,7 +265,10 @@ void add_tour(CLI::App& app, Action& action) {
                 if (p.blank() && blank_said.insert(static_cast<int>(p.level)).second) spdlog::warn("{}", blank_message(g, p));
                 scene.draw(p, v->params);
                 r.read_image(img);
-                if (v->caption) frame::burn_caption(img.rgba, img.width, img.height, scene.last_frame().generated);
+                if (v->caption) {
+                    burn_legend(img.rgba, img.width, img.height, scene.last_frame());
+                    frame::burn_caption(img.rgba, img.width, img.height, scene.last_frame().generated);
+                }
                 if (pipe) {
                     if (std::fwrite(img.rgba.data(), 1, img.rgba.size(), pipe) != img.rgba.size()) {
                         ::pclose(pipe);
@@ -303,8 +314,10 @@ void add_frame(CLI::App& app, Action& action) {
         parse_size(*size, w, h);
         action = [v, s, w, h, json] {
             const Genome g = load_source(v->source);
+            const auto extras = load_extras(g, *v);
             const auto p = plan::build_plan(g, s, v->offset, focus_for(g, *v), v->params);
-            const SceneAssets assets(v->template_file, v->fasta_file);
+            SceneAssets assets(v->template_file, v->fasta_file);
+            assets.set_overlay(&extras->overlay);
             frame::FrameCache cache;
             const frame::Frame f = frame::build_frame(g, p, v->params, assets.get(), {w, h}, cache);
             if (*json) {
@@ -321,6 +334,10 @@ void add_frame(CLI::App& app, Action& action) {
                                          scale::info(l.semantic).name, l.instances(), runs, nucs, l.opacity, l.masked_by,
                                          l.ao.divisor);
             }
+            if (f.track)
+                std::cout << fmt::format("  track {}: {} level, {:.4g} to {:.4g} {}({})\n", f.track->name, level_name(f.track->level), f.track->lo,
+                                         f.track->hi, f.track->unit.empty() ? "" : f.track->unit + " ", f.track->colours ? "its colours" : f.track->colour_map);
+            for (const auto& region : f.highlights) std::cout << "  highlight: " << region << "\n";
             for (const auto& n : f.notes) std::cout << "  note: " << n << "\n";
             return 0;
         };

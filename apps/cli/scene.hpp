@@ -22,6 +22,7 @@ public:
     // Builds the frame of a plan and draws it; the frame is kept for picking.
     render::FrameStats draw(const plan::RenderPlan& p, const scale::ScaleParams& params);
     render::Renderer& renderer() { return renderer_; }
+    void set_overlay(const frame::Overlay* o) { assets_.set_overlay(o); }
     const frame::Frame& last_frame() const { return frame_; }
     // Time the frame layer took for the last frame.
     std::chrono::steady_clock::duration last_build() const { return build_; }

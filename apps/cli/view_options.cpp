@@ -9,6 +9,10 @@
 
 namespace st::cli {
 
+// overlay_options.cpp
+void add_overlay_options(CLI::App* c, ViewOpts& v);
+void check_overlay_options(const ViewOpts& v);
+
 void add_view_options(CLI::App* c, ViewOpts& v) {
     add_genome_options(c, v.source, GenomeUse::FileOrBuiltin);
     c->add_option("--template", v.template_file, "nucleosome structure (PDB or mmCIF) placed at every nucleosome; default: PDB 1AOI");
@@ -22,8 +26,9 @@ void add_view_options(CLI::App* c, ViewOpts& v) {
     c->add_flag("--caption,!--no-caption", v.caption,
                 "a line along the bottom of a still, a tour frame or a screenshot that shows generated detail, saying so")
         ->default_str("on");
+    add_overlay_options(c, v);
     for (const auto& spec : scale::param_specs())
-        c->add_option(std::string("--") + spec.name, v.params.*(spec.field), spec.help)
+        c->add_option("--" + scale::option_name(spec), v.params.*(spec.field), spec.help)
             ->capture_default_str()
             ->check(CLI::Range(spec.min, spec.max));
 }
@@ -40,9 +45,10 @@ void resolve_params(CLI::App* c, ViewOpts& v) {
             throw CLI::ValidationError("--params", e.what());
         }
         for (const auto& spec : scale::param_specs())
-            if (c->count(std::string("--") + spec.name) == 0) v.params.*(spec.field) = preset.*(spec.field);
+            if (c->count("--" + scale::option_name(spec)) == 0) v.params.*(spec.field) = preset.*(spec.field);
     }
     if (auto err = scale::check(v.params); !err.empty()) throw CLI::ValidationError("parameters", err);
+    check_overlay_options(v);
 }
 
 double parse_scale(const std::string& text) {

@@ -177,7 +177,7 @@ void Viewer::panel_focus() {
     if (enter) do_search(search_text_);
     if (!search_text_.empty() && search_text_.find(':') == std::string::npos && ImGui::IsItemActive()) {
         // Completion: the gene symbols starting with what was typed, most cited first.
-        for (const app::Gene* g : genes_.complete(search_text_, kCompletions)) {
+        for (const app::Gene* g : genes_->complete(search_text_, kCompletions)) {
             if (ImGui::Selectable(fmt::format("{}  {}  {}", g->symbol, g->chrom, g->description).c_str())) {
                 search_text_ = g->symbol;
                 do_search(g->symbol);
@@ -256,7 +256,7 @@ void Viewer::panel_parameters() {
             if (scale::check(params_).empty()) dirty_ = true;
             else v = std::clamp(v, spec.min, spec.max), dirty_ = scale::check(params_).empty();
         }
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (--%s, %g to %g)", spec.help, spec.name, spec.min, spec.max);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (--%s, %g to %g)", spec.help, scale::option_name(spec).c_str(), spec.min, spec.max);
         if (v != defaults.*(spec.field)) {
             ImGui::SameLine();
             if (ImGui::SmallButton("reset")) {

@@ -155,6 +155,9 @@ int Viewer::run() {
     if (!open_window()) return 1;
     try {
         assets_ = std::make_unique<cli::SceneAssets>(opt_.view.template_file, opt_.view.fasta_file);
+        extras_ = cli::load_extras(opt_.view);
+        genes_ = extras_->genes;
+        assets_->set_overlay(&extras_->overlay);
     } catch (const std::exception& e) {
         spdlog::error("view: {}", e.what());
         return 1;
@@ -179,6 +182,12 @@ void Viewer::frame_loop() {
                 cache_ = std::make_unique<frame::FrameCache>();
                 genome_ = std::move(r->genome);
                 genome_name_ = r->source;
+                try {
+                    cli::resolve_highlights(*genome_, opt_.view, *extras_);
+                } catch (const std::exception& e) {
+                    set_error(e.what());
+                    extras_->overlay.highlights.clear();
+                }
                 plan::Focus focus;
                 try {
                     focus = plan::resolve_focus(*genome_, first && !opt_.view.focus.empty() ? plan::parse_focus(opt_.view.focus) : plan::FocusSpec{},
@@ -321,7 +330,7 @@ void Viewer::update_hover() {
     cursor_moved_ = false;
     const auto hit = pick_at(cursor_x_, cursor_y_);
     const auto t = nav_->click_target(*genome_, hit);
-    hover_ = app::describe(*genome_, hit, app::is_grch38(genome_->assembly) ? &genes_ : nullptr, opt_.view.template_file.empty());
+    hover_ = app::describe(*genome_, hit, genes_->fits(genome_->assembly) ? genes_ : nullptr, opt_.view.template_file.empty());
     if (!same_target(t, hover_target_)) {
         hover_target_ = t;
         dirty_ = true;
@@ -461,7 +470,7 @@ void Viewer::set_error(const std::string& e) {
 void Viewer::do_search(const std::string& text) {
     if (!genome_ || !nav_) return;
     try {
-        const app::SearchHit hit = app::search(text, *genome_, genes_);
+        const app::SearchHit hit = app::search(text, *genome_, *genes_);
         nav_->focus_on(*genome_, hit.spec, params_, static_cast<double>(scale::Semantic::Chromosome));
         status_ = "found " + hit.label;
         search_hint_.clear();

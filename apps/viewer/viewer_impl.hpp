@@ -96,7 +96,8 @@ private:
     std::optional<app::Navigator> nav_;
     std::optional<app::InputMapper> input_;
     GenomeLoader loader_;
-    const app::GeneTable& genes_ = app::GeneTable::builtin();
+    std::unique_ptr<cli::ViewExtras> extras_;  // --track, --genes, --highlight
+    const app::GeneTable* genes_ = &app::GeneTable::builtin();
     const app::Cytobands& bands_ = app::Cytobands::builtin();
     scale::ScaleParams params_;
 
