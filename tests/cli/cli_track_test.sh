@@ -19,6 +19,8 @@ expect_eq() {  # name got want
   if [ "$2" = "$3" ]; then pass=$((pass+1)); else fail=$((fail+1)); echo "FAIL $1: got '$2', expected '$3'"; fi
 }
 mini=(--preset mini)
+# The colour maps are st_plot's where the build has it, else one grey ramp.
+if "$bin" frame --help | grep -q viridis; then map=viridis; other=magma; else map=grey; other=grey; fi
 
 check missing-track 1 "$bin" frame "${mini[@]}" --track "$tmp/none.bedGraph"
 expect_text missing-track-msg "$tmp/err" "$tmp/none.bedGraph: cannot open"
@@ -27,7 +29,7 @@ expect_text malformed-track-msg "$tmp/err" "bad_end.bedGraph:2: end '2oo' is not
 check malformed-order 1 "$bin" frame "${mini[@]}" --track "$data/tracks/end_before_start.bedGraph"
 expect_text malformed-order-msg "$tmp/err" "end_before_start.bedGraph:3: end 100 is before start 200"
 check bad-colour-map 2 "$bin" frame "${mini[@]}" --track cpg --colour-map nope
-expect_text bad-colour-map-names "$tmp/err" "viridis"
+expect_text bad-colour-map-names "$tmp/err" "the colour maps are $map"
 check bad-range 2 "$bin" frame "${mini[@]}" --track cpg --track-range 90,10
 check range-and-values 2 "$bin" frame "${mini[@]}" --track cpg --track-range 2,98 --track-values 0,1
 check bad-highlight-colour 2 "$bin" frame "${mini[@]}" --highlight chr7 --highlight-colour mauve
@@ -44,18 +46,20 @@ expect_eq plain-colouring "$(jq -r '.layers[0].colouring' "$tmp/out")" "chromoso
 check cpg 0 "$bin" frame "${mini[@]}" --scale 1 --json --track cpg
 expect_eq cpg-name "$(jq -r '.track.name' "$tmp/out")" "CpG density"
 expect_eq cpg-unit "$(jq -r '.track.unit' "$tmp/out")" "CpG/bp"
-expect_eq cpg-map "$(jq -r '.track.colour_map' "$tmp/out")" "viridis"
-expect_eq cpg-scale "$(jq -c '.track.scale' "$tmp/out")" '{"percentiles":[2.0,98.0]}'
+expect_eq cpg-map "$(jq -r '.track.colour_map' "$tmp/out")" "$map"
+expect_eq cpg-scale "$(jq -c '.track.scale' "$tmp/out")" '{"percentiles":[2,98]}'
 expect_eq cpg-level "$(jq -r '.track.level' "$tmp/out")" "locus"
 expect_eq cpg-colouring "$(jq -r '.layers[0].colouring' "$tmp/out")" "track"
 expect_eq cpg-ordered "$(jq '.track.range[0] < .track.range[1]' "$tmp/out")" "true"
 expect_eq cpg-layer-range "$(jq -c '.layers[0].track_range == .track.range' "$tmp/out")" "true"
-check cpg-values 0 "$bin" frame "${mini[@]}" --scale 2 --json --track cpg --track-values 0.005,0.03 --colour-map magma
+check cpg-values 0 "$bin" frame "${mini[@]}" --scale 2 --json --track cpg --track-values 0.005,0.03 --colour-map $other
 expect_eq values-range "$(jq -c '.track.range' "$tmp/out")" "[0.005,0.03]"
 expect_eq values-scale "$(jq -c '.track.scale' "$tmp/out")" '{"values":[0.005,0.03]}'
-expect_eq values-map "$(jq -r '.track.colour_map' "$tmp/out")" "magma"
+expect_eq values-map "$(jq -r '.track.colour_map' "$tmp/out")" "$other"
+check cpg-level-is-layers 0 "$bin" frame "${mini[@]}" --scale 3 --json --track cpg
+expect_eq cpg-level-layer "$(jq -r '.track.level == .layers[0].level' "$tmp/out")" "true"
 check cpg-text 0 "$bin" frame "${mini[@]}" --scale 3 --track cpg
-expect_text cpg-text-line "$tmp/out" "track CpG density: fiber level"
+expect_text cpg-text-line "$tmp/out" "track CpG density: nucleosome level"
 
 check bed-track 0 "$bin" frame "${mini[@]}" --scale 1 --json --track "$data/tracks/peaks.bed"
 expect_eq bed-name "$(jq -r '.track.name' "$tmp/out")" "peaks"
@@ -63,7 +67,7 @@ expect_text bed-note "$tmp/out" "1 intervals on 1 chromosome this genome lacks (
 
 check highlight 0 "$bin" frame "${mini[@]}" --scale 1 --json --highlight chr7:100,000-200,000 --highlight-colour 0,255,255
 expect_eq highlight-list "$(jq -r ".highlights[0]" "$tmp/out")" "chr7:100,000-200,000"
-expect_eq highlight-rgb "$(jq -c '.highlight_rgb' "$tmp/out")" "[0.0,1.0,1.0]"
+expect_eq highlight-rgb "$(jq -c '.highlight_rgb' "$tmp/out")" "[0,1,1]"
 check genes-highlight 0 "$bin" frame "${mini[@]}" --scale 1 --json --genes "$data/tracks/genes.gtf.gz" --highlight MYGENE
 expect_text genes-highlight-label "$tmp/out" "MYGENE (protein_coding), chr7:90,001-200,000"
 check plan-takes-them 0 "$bin" plan "${mini[@]}" --track cpg --highlight chr7
