@@ -2,9 +2,9 @@
 # st_cli_common: what the commands and the viewer share: the one option
 # vocabulary (options, view_options), the built-in genome with progress,
 # the assets, the headless scene.
-add_library(st_cli_common STATIC options.cpp view_options.cpp assets.cpp builtin.cpp progress.cpp scene.cpp)
+add_library(st_cli_common STATIC options.cpp view_options.cpp overlay_options.cpp assets.cpp builtin.cpp progress.cpp scene.cpp)
 target_include_directories(st_cli_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(st_cli_common PUBLIC st_core st_io_files st_molecule st_frame st_render CLI11::CLI11 spdlog::spdlog
+target_link_libraries(st_cli_common PUBLIC st_core st_io_files st_molecule st_frame st_track st_plot st_app st_render CLI11::CLI11 spdlog::spdlog
                       PRIVATE st_warnings nlohmann_json::nlohmann_json)
 
 add_executable(scaletrotter main.cpp commands.cpp render_commands.cpp summary.cpp)

@@ -563,12 +563,17 @@ void burn_colour_bar(std::vector<uint8_t>& rgba, int width, int height, const Co
     constexpr int kBarFontPx = 100, kBarHeightFontPx = 8, kPadFontPx = 5;
     // The band a one-line caption takes along the bottom (core/frame/caption).
     const int caption_band = (kFontLineHeight + 6) * s;
-    const int pad = kPadFontPx * s, bar_w = kBarFontPx * s, bar_h = kBarHeightFontPx * s;
     auto [a, b] = widen(lo, hi);
     const std::vector<double> tv = nice_ticks(a, b, 4);
     const double step = tv.size() > 1 ? tv[1] - tv[0] : 1;
-    int overhang = 0;
-    for (double v : tv) overhang = std::max(overhang, text_width(tick_label(v, step), s) / 2);
+    int widest = 0;
+    for (double v : tv) widest = std::max(widest, text_width(tick_label(v, step), s));
+    const int overhang = widest / 2;
+    // Long enough that neighbouring tick labels, one step apart, keep a gap
+    // of two glyphs between them.
+    const int pad = kPadFontPx * s, bar_h = kBarHeightFontPx * s;
+    const double steps_on_bar = b > a ? (b - a) / step : 1.0;
+    const int bar_w = std::max(kBarFontPx * s, static_cast<int>(std::ceil(steps_on_bar * (widest + 12 * s))));
     const int label_w = text_width(label, s);
     const int inner_w = std::max(bar_w + 2 * overhang, label_w);
     const int card_w = inner_w + 2 * pad;
