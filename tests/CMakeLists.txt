@@ -15,8 +15,9 @@ add_executable(st_tests
   core/plan/plan_test.cpp
   core/molecule/template_test.cpp
   core/frame/frame_test.cpp
-  core/app/app_test.cpp)
-target_link_libraries(st_tests PRIVATE st_app st_frame st_molecule st_io_files st_core st_warnings_base GTest::gtest_main)
+  core/app/app_test.cpp
+  core/query/query_test.cpp)
+target_link_libraries(st_tests PRIVATE st_query st_app st_frame st_molecule st_io_files st_core st_warnings_base GTest::gtest_main)
 target_compile_definitions(st_tests PRIVATE
   ST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
@@ -27,6 +28,11 @@ gtest_discover_tests(st_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_test(NAME cli.end_to_end
   COMMAND ${CMAKE_COMMAND} -E env ST_BIN=$<TARGET_FILE:scaletrotter> ST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data
           ST_STRUCTURES=${PROJECT_SOURCE_DIR}/data/structures bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh)
+# `scaletrotter query ...`: JSON keys, TSV files, exit codes.
+add_test(NAME cli.query
+  COMMAND ${CMAKE_COMMAND} -E env ST_BIN=$<TARGET_FILE:scaletrotter> ST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_query_test.sh)
+set_tests_properties(cli.query PROPERTIES TIMEOUT 600)
 # The core may not include graphics or window headers.
 add_test(NAME layering.core_has_no_gl
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.sh ${PROJECT_SOURCE_DIR})
@@ -48,7 +54,7 @@ endforeach()
 # The libraries a browser build links call no POSIX file function and no htslib.
 set(ST_BROWSER_LIBS $<TARGET_FILE:st_core> $<TARGET_FILE:st_formats> $<TARGET_FILE:st_template_io> $<TARGET_FILE:st_molecule>)
 if(TARGET st_frame)
-  list(APPEND ST_BROWSER_LIBS $<TARGET_FILE:st_frame> $<TARGET_FILE:st_app>)
+  list(APPEND ST_BROWSER_LIBS $<TARGET_FILE:st_frame> $<TARGET_FILE:st_app> $<TARGET_FILE:st_query>)
 endif()
 add_test(NAME layering.browser_core_symbols
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_symbols.sh ${CMAKE_NM} ${ST_BROWSER_LIBS})

@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.hpp"
+#include "query_commands.hpp"
 #include "render_commands.hpp"
 #include "core/io/error.hpp"
 #ifdef ST_HAVE_VIEWER
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
     st::cli::add_frame(app, action);
     st::cli::add_render(app, action);
     st::cli::add_tour(app, action);
+    st::cli::add_query(app, action);
 #ifdef ST_HAVE_VIEWER
     st::viewer::add_view(app, action);
 #endif

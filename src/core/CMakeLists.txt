@@ -6,6 +6,7 @@
 #   st_template_io  the nucleosome template reader on bytes (gemmi; C++17)
 #   st_molecule     nucleosome frames, linker DNA, the built-in template
 #   st_frame        the frame module (src/core/frame/*.cpp), when present
+#   st_query        spatial queries (src/core/query)
 #
 # Everything that touches the file system is in st_io_files, which the CLI,
 # the renderer, the tests and the benchmarks link: files and atomic writes,
@@ -147,6 +148,19 @@ add_library(st_app STATIC
 target_include_directories(st_app PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${FAST_FLOAT_INCLUDE})
 target_link_libraries(st_app PUBLIC st_core st_frame PRIVATE st_warnings nlohmann_json::nlohmann_json)
 st_core_library(st_app)
+
+# st_query: spatial queries on a genome (regions, distances, the grid index,
+# neighbours, distance and contact maps), GL-free and file-free like st_app,
+# whose gene table and region words it uses.
+add_library(st_query STATIC
+  query/region.cpp
+  query/spatial_index.cpp
+  query/distance.cpp
+  query/neighbours.cpp
+  query/maps.cpp)
+target_include_directories(st_query PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(st_query PUBLIC st_core st_app PRIVATE st_warnings fmt::fmt)
+st_core_library(st_query)
 
 # st_io_files: everything that opens, maps or writes files.
 add_library(st_io_files STATIC

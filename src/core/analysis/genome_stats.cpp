@@ -10,9 +10,7 @@
 #include "core/util/rng.hpp"
 
 namespace st::analysis {
-namespace {
 
-// Median element length of a level (a sample of up to 4096 elements).
 double typical_length(const Genome& g, LevelId l) {
     const size_t n = g.level(l).size();
     if (n == 0) return 0;
@@ -22,6 +20,8 @@ double typical_length(const Genome& g, LevelId l) {
     std::nth_element(len.begin(), len.begin() + len.size() / 2, len.end());
     return len[len.size() / 2];
 }
+
+namespace {
 
 double median(std::vector<double> v) {
     if (v.empty()) return 0;
@@ -70,6 +70,56 @@ Beads make_beads(const Genome& g, LevelId l, uint32_t bead_bp) {
     return b;
 }
 
+// Pairs and contacts per separation (in beads) of one set of anchors.
+struct PairCounts {
+    std::vector<uint64_t> pairs, contacts;  // index: separation in bins
+    uint64_t anchors = 0;
+};
+
+// Log bins of the separations and the slope over the fit range.
+struct Binned {
+    std::vector<ContactBin> bins;
+    double slope = 0;
+    int fit_bins = 0;
+};
+
+Binned bin_and_fit(const PairCounts& at, const std::vector<int>& bin_of, int nbins, const ContactOptions& o) {
+    std::vector<uint64_t> pairs(nbins, 0), contacts(nbins, 0);
+    std::vector<double> log_sum(nbins, 0);
+    for (size_t d = 1; d < at.pairs.size(); ++d) {
+        if (at.pairs[d] == 0) continue;
+        const int k = bin_of[d];
+        pairs[k] += at.pairs[d];
+        contacts[k] += at.contacts[d];
+        log_sum[k] += static_cast<double>(at.pairs[d]) * std::log(static_cast<double>(d));
+    }
+    Binned out;
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    int m = 0;
+    for (int k = 0; k < nbins; ++k) {
+        if (pairs[k] == 0) continue;
+        ContactBin cb;
+        cb.s_min_bp = std::ceil(std::pow(10.0, static_cast<double>(k) / o.bins_per_decade) - 1e-9) * o.bead_bp;
+        cb.s_max_bp = std::ceil(std::pow(10.0, static_cast<double>(k + 1) / o.bins_per_decade) - 1e-9) * o.bead_bp;
+        cb.s_bp = std::exp(log_sum[k] / static_cast<double>(pairs[k])) * o.bead_bp;
+        cb.pairs = pairs[k];
+        cb.contacts = contacts[k];
+        out.bins.push_back(cb);
+        if (cb.s_bp >= o.fit_min_bp && cb.s_bp <= o.fit_max_bp && cb.contacts > 0) {
+            const double x = std::log(cb.s_bp), y = std::log(cb.p());
+            sx += x;
+            sy += y;
+            sxx += x * x;
+            sxy += x * y;
+            ++m;
+        }
+    }
+    out.fit_bins = m;
+    const double den = m * sxx - sx * sx;
+    out.slope = m >= 2 && den > 0 ? (m * sxy - sx * sy) / den : std::numeric_limits<double>::quiet_NaN();
+    return out;
+}
+
 }  // namespace
 
 ContactProbability contact_probability(const Genome& g, const ContactOptions& o) {
@@ -116,9 +166,20 @@ ContactProbability contact_probability(const Genome& g, const ContactOptions& o)
         bin_of[d] = static_cast<int>(std::floor(std::log10(static_cast<double>(d)) * o.bins_per_decade + 1e-9));
         nbins = bin_of[d] + 1;
     }
-    std::vector<uint64_t> pairs(nbins, 0), contacts(nbins, 0);
-    std::vector<double> log_sum(nbins, 0);
-    std::vector<uint64_t> pairs_at(max_sep + 1, 0), contacts_at(max_sep + 1, 0);
+    PairCounts all{std::vector<uint64_t>(max_sep + 1, 0), std::vector<uint64_t>(max_sep + 1, 0), 0};
+    // Per chromosome name (copies pooled), in order of first appearance.
+    std::vector<std::string> names;
+    std::vector<PairCounts> per_name;
+    std::vector<size_t> name_of(copies, 0);
+    if (o.per_chromosome)
+        for (size_t c = 0; c < copies; ++c) {
+            const auto it = std::find(names.begin(), names.end(), g.chromosomes[c].name);
+            name_of[c] = static_cast<size_t>(it - names.begin());
+            if (it == names.end()) {
+                names.push_back(g.chromosomes[c].name);
+                per_name.push_back(PairCounts{std::vector<uint64_t>(max_sep + 1, 0), std::vector<uint64_t>(max_sep + 1, 0), 0});
+            }
+        }
 
     for (size_t c = 0; c < copies; ++c) {
         const size_t lo = b.copy_begin[c], hi = b.copy_begin[c + 1], n = hi - lo;
@@ -132,7 +193,9 @@ ContactProbability contact_probability(const Genome& g, const ContactOptions& o)
             const size_t j = a + static_cast<size_t>(rng.uniform() * static_cast<double>(n - a));
             std::swap(idx[a], idx[std::min(j, n - 1)]);
         }
-        out.anchors += na;
+        PairCounts* own = o.per_chromosome ? &per_name[name_of[c]] : nullptr;
+        all.anchors += na;
+        if (own) own->anchors += na;
         for (size_t a = 0; a < na; ++a) {
             const size_t i = idx[a];
             const double ax = b.x[i], ay = b.y[i], az = b.z[i];
@@ -142,41 +205,25 @@ ContactProbability contact_probability(const Genome& g, const ContactOptions& o)
                 const uint32_t d = b.bin[j] > abin ? b.bin[j] - abin : abin - b.bin[j];
                 if (d == 0) continue;
                 const double dx = b.x[j] - ax, dy = b.y[j] - ay, dz = b.z[j] - az;
-                ++pairs_at[d];
-                contacts_at[d] += dx * dx + dy * dy + dz * dz < r2;
+                const bool hit = dx * dx + dy * dy + dz * dz < r2;
+                ++all.pairs[d];
+                all.contacts[d] += hit;
+                if (own) {
+                    ++own->pairs[d];
+                    own->contacts[d] += hit;
+                }
             }
         }
     }
-    for (uint32_t d = 1; d <= max_sep; ++d) {
-        if (pairs_at[d] == 0) continue;
-        const int k = bin_of[d];
-        pairs[k] += pairs_at[d];
-        contacts[k] += contacts_at[d];
-        log_sum[k] += static_cast<double>(pairs_at[d]) * std::log(static_cast<double>(d));
+    out.anchors = all.anchors;
+    Binned whole = bin_and_fit(all, bin_of, nbins, o);
+    out.bins = std::move(whole.bins);
+    out.slope = whole.slope;
+    out.fit_bins = whole.fit_bins;
+    for (size_t k = 0; k < names.size(); ++k) {
+        Binned one = bin_and_fit(per_name[k], bin_of, nbins, o);
+        out.chromosomes.push_back({names[k], per_name[k].anchors, std::move(one.bins), one.slope, one.fit_bins});
     }
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    int m = 0;
-    for (int k = 0; k < nbins; ++k) {
-        if (pairs[k] == 0) continue;
-        ContactBin cb;
-        cb.s_min_bp = std::ceil(std::pow(10.0, static_cast<double>(k) / o.bins_per_decade) - 1e-9) * o.bead_bp;
-        cb.s_max_bp = std::ceil(std::pow(10.0, static_cast<double>(k + 1) / o.bins_per_decade) - 1e-9) * o.bead_bp;
-        cb.s_bp = std::exp(log_sum[k] / static_cast<double>(pairs[k])) * o.bead_bp;
-        cb.pairs = pairs[k];
-        cb.contacts = contacts[k];
-        out.bins.push_back(cb);
-        if (cb.s_bp >= o.fit_min_bp && cb.s_bp <= o.fit_max_bp && cb.contacts > 0) {
-            const double x = std::log(cb.s_bp), y = std::log(cb.p());
-            sx += x;
-            sy += y;
-            sxx += x * x;
-            sxy += x * y;
-            ++m;
-        }
-    }
-    out.fit_bins = m;
-    const double den = m * sxx - sx * sx;
-    out.slope = m >= 2 && den > 0 ? (m * sxy - sx * sy) / den : std::numeric_limits<double>::quiet_NaN();
     return out;
 }
 

@@ -38,6 +38,9 @@ struct ContactOptions {
     // bins whose (geometric mean) separation lies in [fit_min_bp, fit_max_bp].
     double fit_min_bp = 0.5e6;
     double fit_max_bp = 7e6;
+    // Also measure each chromosome on its own (its copies pooled):
+    // ContactProbability::chromosomes.
+    bool per_chromosome = false;
 };
 
 struct ContactBin {
@@ -46,6 +49,15 @@ struct ContactBin {
     uint64_t pairs = 0;                 // anchor-bead pairs in the bin
     uint64_t contacts = 0;              // of which within the contact radius
     double p() const { return pairs ? static_cast<double>(contacts) / static_cast<double>(pairs) : 0.0; }
+};
+
+// P(s) of one chromosome (every copy of that name), same beads and radius.
+struct ChromosomeContacts {
+    std::string name;
+    uint64_t anchors = 0;
+    std::vector<ContactBin> bins;
+    double slope = 0;  // NaN if < 2 bins in the fit range
+    int fit_bins = 0;
 };
 
 struct ContactProbability {
@@ -58,11 +70,16 @@ struct ContactProbability {
     std::vector<ContactBin> bins;       // non-empty bins, by separation
     double slope = 0;                   // d log P / d log s over the fit range (NaN if < 2 bins)
     int fit_bins = 0;
+    std::vector<ChromosomeContacts> chromosomes;  // with per_chromosome: by first appearance in g
 };
 
 // Throws std::invalid_argument when no level has elements of at most
 // bead_bp or no chromosome has two beads.
 ContactProbability contact_probability(const Genome& g, const ContactOptions& o = {});
+
+// Median genomic length of a level's elements in bp (a sample of up to 4096
+// elements); 0 for an empty level.
+double typical_length(const Genome& g, LevelId l);
 
 // --- radial order ----------------------------------------------------------
 

@@ -16,7 +16,8 @@ std::string lower(std::string_view s) {
     return l;
 }
 
-// The genome's name for a chromosome the user typed: "chr7", "7", "Chr7".
+}  // namespace
+
 std::string chromosome_name(std::string_view typed, const Genome& g) {
     const std::string t = lower(typed);
     for (const auto& c : g.chromosomes) {
@@ -25,8 +26,6 @@ std::string chromosome_name(std::string_view typed, const Genome& g) {
     }
     return "";
 }
-
-}  // namespace
 
 std::string with_commas(uint64_t v) {
     std::string s = std::to_string(v);

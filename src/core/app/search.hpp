@@ -22,6 +22,10 @@ struct SearchHit {
 // table of another assembly than the genome's.
 SearchHit search(std::string_view text, const Genome& g, const GeneTable& genes);
 
+// The genome's name for a chromosome the user typed ("chr7", "7", "Chr7");
+// "" when the genome has none of that name.
+std::string chromosome_name(std::string_view typed, const Genome& g);
+
 // "55,000,000" / "55000000" / "55.2Mb" / "120kb" -> bp; throws std::invalid_argument.
 int64_t parse_bp(std::string_view text);
 // 55000000 -> "55,000,000".
