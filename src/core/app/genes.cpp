@@ -77,6 +77,13 @@ GeneTable GeneTable::parse(std::string_view text) {
         const Gene &x = t.genes_[a], &y = t.genes_[b];
         return x.chrom != y.chrom ? x.chrom < y.chrom : x.start < y.start;
     });
+    // The largest end so far along each chromosome: bounds how near the genes left of a position can be.
+    t.max_end_.resize(n);
+    for (uint32_t k = 0; k < n; ++k) {
+        const Gene& g = t.genes_[t.by_position_[k]];
+        const bool same = k > 0 && t.genes_[t.by_position_[k - 1]].chrom == g.chrom;
+        t.max_end_[k] = same ? std::max(t.max_end_[k - 1], g.end) : g.end;
+    }
     return t;
 }
 
@@ -112,16 +119,45 @@ std::vector<NearGene> GeneTable::nearest(std::string_view chrom, uint32_t begin,
                                [&](uint32_t i, std::string_view c) { return genes_[i].chrom < c; });
     auto hi = std::upper_bound(lo, by_position_.end(), chrom,
                                [&](std::string_view c, uint32_t i) { return c < genes_[i].chrom; });
+    auto distance = [&](const Gene& g) -> uint32_t { return end <= g.start ? g.start - end + 1 : begin >= g.end ? begin - g.end + 1 : 0; };
+    auto before = [](const NearGene& a, const NearGene& b) {
+        return a.distance_bp != b.distance_bp ? a.distance_bp < b.distance_bp : a.gene->rank < b.gene->rank;
+    };
+    // Candidates: every gene that could be among the `limit` nearest. Right
+    // of the range (start >= end) distances grow with the start; left of
+    // it, no gene at or before k is nearer than begin - max_end_[k] + 1. The
+    // scan stops where a bound exceeds the limit-th smallest distance seen.
     std::vector<NearGene> out;
-    for (auto it = lo; it != hi; ++it) {
-        const Gene& g = genes_[*it];
-        const uint32_t d = end <= g.start ? g.start - end + 1 : begin >= g.end ? begin - g.end + 1 : 0;
-        out.push_back({&g, d});
+    if (limit == 0 || lo == hi) return out;
+    const auto split = std::lower_bound(lo, hi, end, [&](uint32_t i, uint32_t e) { return genes_[i].start < e; });
+    std::vector<uint32_t> kth;  // max-heap of the `limit` smallest distances seen
+    auto seen = [&](uint32_t d) {
+        if (kth.size() < limit) {
+            kth.push_back(d);
+            std::push_heap(kth.begin(), kth.end());
+        } else if (d < kth.front()) {
+            std::pop_heap(kth.begin(), kth.end());
+            kth.back() = d;
+            std::push_heap(kth.begin(), kth.end());
+        }
+    };
+    auto beyond = [&](uint32_t bound) { return kth.size() == limit && bound > kth.front(); };
+    for (auto it = split; it != hi; ++it) {
+        const uint32_t d = distance(genes_[*it]);
+        if (beyond(d)) break;
+        out.push_back({&genes_[*it], d});
+        seen(d);
+    }
+    for (auto it = split; it != lo;) {
+        --it;
+        const uint32_t max_end = max_end_[static_cast<size_t>(it - by_position_.begin())];
+        if (beyond(begin >= max_end ? begin - max_end + 1 : 0)) break;
+        const uint32_t d = distance(genes_[*it]);
+        out.push_back({&genes_[*it], d});
+        seen(d);
     }
     const size_t k = std::min(limit, out.size());
-    std::partial_sort(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(k), out.end(), [](const NearGene& a, const NearGene& b) {
-        return a.distance_bp != b.distance_bp ? a.distance_bp < b.distance_bp : a.gene->rank < b.gene->rank;
-    });
+    std::partial_sort(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(k), out.end(), before);
     out.resize(k);
     return out;
 }

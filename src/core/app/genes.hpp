@@ -54,6 +54,7 @@ private:
     std::vector<uint32_t> by_symbol_;      // indices sorted by upper-case symbol
     std::vector<std::string> symbol_keys_; // the upper-case symbols in by_symbol_'s order (made once)
     std::vector<uint32_t> by_position_;    // indices sorted by (chrom, start)
+    std::vector<uint32_t> max_end_;        // per by_position_ entry: the largest end up to it on its chromosome
 };
 
 struct Cytoband {

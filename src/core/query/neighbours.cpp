@@ -5,12 +5,15 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <limits>
 #include <stdexcept>
 
 #include "core/query/query.hpp"
 
 namespace st::query {
 namespace {
+
+constexpr double kSlackNm = 1e-3;
 
 // Cells of the level's grid within `reach` cells (per axis) of a query element.
 struct CellBox {
@@ -70,16 +73,50 @@ CellBox candidate_cells(const SpatialIndex& index, const std::vector<Vec3>& quer
 
 // A grid over the query's elements fine enough that a nearest search
 // within the radius visits few cells.
-SpatialIndex query_grid(std::vector<Vec3> query, double radius) {
+SpatialIndex query_grid(const std::vector<Vec3>& query, double radius) {
     SpatialIndex q(query);
-    if (q.cell_nm() > radius / 2) q = SpatialIndex(std::move(query), radius / 2);
+    if (q.cell_nm() > radius / 2) q = SpatialIndex(query, radius / 2);
     return q;
 }
 
+// An element within the radius: its distance to the query, exact or (for an
+// element of a cell wholly inside the radius) a lower bound, made exact
+// only where it could be its run's minimum.
 struct Found {
     uint32_t element;
     float distance;
+    bool exact;
 };
+
+// Makes exact the bounds that are below their run's best exact distance
+// (the runs are the stretches of consecutive elements of one chromosome).
+void settle_minima(const Genome& g, LevelId level, const SpatialIndex& qgrid, double radius, std::vector<Found>& found) {
+    const auto& pos = g.level(level).pos;
+    size_t a = 0;
+    while (a < found.size()) {
+        size_t b = a + 1;
+        while (b < found.size() && found[b].element == found[b - 1].element + 1 &&
+               chromosome_of(g, level, found[b].element) == chromosome_of(g, level, found[a].element))
+            ++b;
+        float best = std::numeric_limits<float>::infinity();
+        for (size_t i = a; i < b; ++i)
+            if (found[i].exact) best = std::min(best, found[i].distance);
+        std::vector<size_t> open;
+        for (size_t i = a; i < b; ++i)
+            if (!found[i].exact && found[i].distance < best) open.push_back(i);
+        std::sort(open.begin(), open.end(), [&](size_t x, size_t y) { return found[x].distance < found[y].distance; });
+        for (size_t i : open) {
+            if (found[i].distance >= best) break;
+            // Only a distance below the best found so far matters.
+            const auto hit = qgrid.nearest(pos[found[i].element], std::min<double>(best, radius));
+            if (hit.index != SpatialIndex::kNone) {
+                found[i] = {found[i].element, static_cast<float>(hit.distance), true};
+                best = std::min(best, found[i].distance);
+            }
+        }
+        a = b;
+    }
+}
 
 std::vector<NeighbourRun> runs_of(const Genome& g, LevelId level, const std::vector<Found>& found) {
     std::vector<NeighbourRun> runs;
@@ -89,14 +126,14 @@ std::vector<NeighbourRun> runs_of(const Genome& g, LevelId level, const std::vec
             NeighbourRun r;
             r.chromosome = chrom;
             r.elements = {f.element, f.element + 1};
-            r.min_distance_nm = f.distance;
+            r.min_distance_nm = f.exact ? f.distance : std::numeric_limits<double>::infinity();
             r.nearest = f.element;
             runs.push_back(r);
             continue;
         }
         NeighbourRun& r = runs.back();
         r.elements.end = f.element + 1;
-        if (f.distance < r.min_distance_nm) {
+        if (f.exact && f.distance < r.min_distance_nm) {
             r.min_distance_nm = f.distance;
             r.nearest = f.element;
         }
@@ -118,23 +155,41 @@ CopyNeighbours one_copy(const Genome& g, const SpatialIndex& index, LevelId leve
     std::vector<Vec3> query(lv.pos.begin() + out.query_elements.begin, lv.pos.begin() + out.query_elements.end);
     const double radius = o.radius_nm;
     const CellBox box = candidate_cells(index, query, radius);
-    const SpatialIndex qgrid = query_grid(std::move(query), radius);
+    const SpatialIndex qgrid = query_grid(query, radius);
 
+    // Per cell of the level's grid, the query's nearest element to the
+    // cell's centre bounds every point of the cell to within half a
+    // diagonal: a cell wholly outside the radius is skipped, one wholly
+    // inside is taken without a search per element.
     std::vector<Found> found;
     const auto& begin = index.cell_begin();
+    // Half a diagonal, and a little for the rounding of float positions at a cell's faces.
+    const double half_diagonal = index.cell_nm() * std::sqrt(3.0) / 2 + kSlackNm;
     for (int z = 0; z < box.nz; ++z)
         for (int y = 0; y < box.ny; ++y)
             for (int x = 0; x < box.nx; ++x) {
                 if (!box.mark[box.at(x, y, z)]) continue;
                 const size_t id = index.cell_id(x + box.x0, y + box.y0, z + box.z0);
+                if (begin[id] == begin[id + 1]) continue;
+                const Vec3 lo = index.cell_lo(x + box.x0, y + box.y0, z + box.z0);
+                const auto h = static_cast<float>(index.cell_nm() / 2);
+                const auto centre = qgrid.nearest(lo + Vec3{h, h, h}, radius + half_diagonal);
+                if (centre.index == SpatialIndex::kNone) continue;
+                const bool inside = centre.distance + half_diagonal <= radius;
+                const auto bound = static_cast<float>(std::max(0.0, centre.distance - half_diagonal));
                 for (uint32_t s = begin[id]; s < begin[id + 1]; ++s) {
                     const uint32_t e = index.order()[s];
                     if (e >= out.query_elements.begin && e < out.query_elements.end) continue;
-                    const auto hit = qgrid.nearest(index.sorted()[s], radius);
-                    if (hit.index != SpatialIndex::kNone) found.push_back({e, static_cast<float>(hit.distance)});
+                    if (inside) {
+                        found.push_back({e, bound, false});
+                        continue;
+                    }
+                    const auto hit = qgrid.nearest(index.position(s), radius);
+                    if (hit.index != SpatialIndex::kNone) found.push_back({e, static_cast<float>(hit.distance), true});
                 }
             }
     std::sort(found.begin(), found.end(), [](const Found& p, const Found& q) { return p.element < q.element; });
+    settle_minima(g, level, qgrid, radius, found);
     out.elements = found.size();
     out.runs = runs_of(g, level, found);
     if (genes && app::is_grch38(g.assembly) && o.genes_per_run > 0)

@@ -4,11 +4,25 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 namespace st::query {
 namespace {
 
 constexpr double kMinExtentNm = 1.0;  // a flat or single-point cloud still gets a box
+constexpr size_t kParallelMin = 1 << 20;  // fewer points are sorted on one thread
+constexpr size_t kMaxThreads = 8;
+constexpr double kMaxCellsPerPoint = 8;  // a given cell size is raised so that cells stay few
+constexpr double kMinCellCap = 32768;
+
+// f(0..chunks-1), each on its own thread (the first on this one).
+template <class F>
+void run_chunks(size_t chunks, F&& f) {
+    std::vector<std::thread> threads;
+    for (size_t t = 1; t < chunks; ++t) threads.emplace_back([&f, t] { f(t); });
+    f(0);
+    for (auto& th : threads) th.join();
+}
 
 int axis_cell(float v, float lo, double cell, int n) {
     const double c = std::floor((double{v} - lo) / cell);
@@ -18,9 +32,9 @@ int axis_cell(float v, float lo, double cell, int n) {
 
 }  // namespace
 
-SpatialIndex::SpatialIndex(std::vector<Vec3> points, double cell_nm) {
-    const size_t n = points.size();
-    if (n == 0) return;
+SpatialIndex::SpatialIndex(const std::vector<Vec3>& points, double cell_nm) {
+    n_ = points.size();
+    if (n_ == 0) return;
     Vec3 lo = points[0], hi = points[0];
     for (const Vec3& p : points) {
         lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
@@ -29,34 +43,56 @@ SpatialIndex::SpatialIndex(std::vector<Vec3> points, double cell_nm) {
     lo_ = lo;
     const double ex = std::max(kMinExtentNm, double{hi.x} - lo.x), ey = std::max(kMinExtentNm, double{hi.y} - lo.y),
                  ez = std::max(kMinExtentNm, double{hi.z} - lo.z);
-    cell_ = cell_nm > 0 ? cell_nm : std::cbrt(ex * ey * ez * kPointsPerCell / static_cast<double>(n));
-    cell_ = std::max({cell_, ex / kMaxCellsPerAxis, ey / kMaxCellsPerAxis, ez / kMaxCellsPerAxis});
+    cell_ = cell_nm > 0 ? cell_nm : std::cbrt(ex * ey * ez * kPointsPerCell / static_cast<double>(n_));
+    const double max_cells = std::max(kMaxCellsPerPoint * static_cast<double>(n_), kMinCellCap);
+    cell_ = std::max({cell_, ex / kMaxCellsPerAxis, ey / kMaxCellsPerAxis, ez / kMaxCellsPerAxis,
+                      std::cbrt(ex * ey * ez / max_cells)});
     nx_ = static_cast<int>(ex / cell_) + 1;
     ny_ = static_cast<int>(ey / cell_) + 1;
     nz_ = static_cast<int>(ez / cell_) + 1;
 
-    // Counting sort by cell: counts, offsets, a stable scatter.
+    // Counting sort by cell, in chunks of points on threads: each chunk
+    // counts its cells, the offsets give chunk t of cell c the slots after
+    // chunks < t (so slots stay ascending by index within a cell), and each
+    // chunk scatters its own points. The cell is computed twice rather
+    // than stored (a pass over 4 bytes a point costs more than the arithmetic).
     const size_t cells = static_cast<size_t>(nx_) * ny_ * nz_;
-    std::vector<uint32_t> cell_of_point(n);
+    const size_t chunks = n_ < kParallelMin ? 1 : std::clamp<size_t>(std::thread::hardware_concurrency(), 1, kMaxThreads);
+    const size_t per = (n_ + chunks - 1) / chunks;
+    std::vector<std::vector<uint32_t>> count(chunks, std::vector<uint32_t>(cells, 0));
+    auto id_of = [&](const Vec3& p) {
+        const Cell c = cell_of(p);
+        return cell_id(c.x, c.y, c.z);
+    };
+    run_chunks(chunks, [&](size_t t) {
+        for (size_t i = t * per; i < std::min(n_, (t + 1) * per); ++i) ++count[t][id_of(points[i])];
+    });
     cell_begin_.assign(cells + 1, 0);
-    for (size_t i = 0; i < n; ++i) {
-        const Cell c = cell_of(points[i]);
-        cell_of_point[i] = static_cast<uint32_t>(cell_id(c.x, c.y, c.z));
-        ++cell_begin_[cell_of_point[i] + 1];
+    uint32_t at = 0;
+    for (size_t c = 0; c < cells; ++c) {
+        cell_begin_[c] = at;
+        for (size_t t = 0; t < chunks; ++t) {
+            const uint32_t k = count[t][c];
+            count[t][c] = at;  // now: chunk t's first slot in cell c
+            at += k;
+        }
     }
-    for (size_t c = 0; c < cells; ++c) cell_begin_[c + 1] += cell_begin_[c];
-    std::vector<uint32_t> fill(cell_begin_.begin(), cell_begin_.end() - 1);
-    order_.resize(n);
-    sorted_.resize(n);
-    for (size_t i = 0; i < n; ++i) {
-        const uint32_t k = fill[cell_of_point[i]]++;
-        order_[k] = static_cast<uint32_t>(i);
-        sorted_[k] = points[i];
-    }
+    cell_begin_[cells] = at;
+    order_.reset(new uint32_t[n_]);
+    sorted_.reset(new Pt[n_]);
+    run_chunks(chunks, [&](size_t t) {
+        std::vector<uint32_t>& fill = count[t];
+        for (size_t i = t * per; i < std::min(n_, (t + 1) * per); ++i) {
+            const uint32_t k = fill[id_of(points[i])]++;
+            order_[k] = static_cast<uint32_t>(i);
+            sorted_[k] = {points[i].x, points[i].y, points[i].z};
+        }
+    });
 }
 
 SpatialIndex SpatialIndex::of_level(const Genome& g, LevelId l, double cell_nm) {
-    return SpatialIndex(g.has(l) ? g.level(l).pos : std::vector<Vec3>{}, cell_nm);
+    static const std::vector<Vec3> none;
+    return SpatialIndex(g.has(l) ? g.level(l).pos : none, cell_nm);
 }
 
 SpatialIndex::Cell SpatialIndex::cell_of(Vec3 p) const {
@@ -76,7 +112,7 @@ std::vector<uint32_t> SpatialIndex::within(Vec3 p, double radius) const {
 
 SpatialIndex::Hit SpatialIndex::nearest(Vec3 p, double max_distance) const {
     const Hit none{kNone, std::numeric_limits<double>::infinity()};
-    if (order_.empty() || !(max_distance >= 0)) return none;
+    if (n_ == 0 || !(max_distance >= 0)) return none;
     const Cell c = cell_of(p);
     const int cc[3] = {c.x, c.y, c.z}, n[3] = {nx_, ny_, nz_};
     const double pp[3] = {p.x, p.y, p.z}, lo[3] = {lo_.x, lo_.y, lo_.z};
@@ -98,7 +134,7 @@ SpatialIndex::Hit SpatialIndex::nearest(Vec3 p, double max_distance) const {
         if (box2(x, y, z) > best2) return;
         const size_t id = cell_id(x, y, z);
         for (uint32_t s = cell_begin_[id]; s < cell_begin_[id + 1]; ++s) {
-            const Vec3 q = sorted_[s];
+            const Pt q = sorted_[s];
             const double dx = double{q.x} - p.x, dy = double{q.y} - p.y, dz = double{q.z} - p.z;
             const double d2 = dx * dx + dy * dy + dz * dz;
             if (d2 < best2 || (d2 == best2 && order_[s] < best)) {

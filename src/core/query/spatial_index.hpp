@@ -9,11 +9,14 @@
 // second for the 30 million nucleosomes of the built-in genome, where a k-d
 // tree sorts them log n times), takes 16 bytes per point (its index and a copy of its
 // position in cell order, so a cell's points are contiguous) plus 4 per cell, and needs no dependency. The cell size is chosen from the density
-// (kPointsPerCell on average over the box) and does not limit the radius.
+// (kPointsPerCell on average over the box) and does not limit the radius;
+// a given cell size is raised where it would make more than 8 cells a point.
+// The counting sort runs on up to 8 threads (the order is the same).
 // GL-free, no I/O.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/model/genome.hpp"
@@ -26,12 +29,13 @@ public:
     static constexpr int kMaxCellsPerAxis = 1024;
 
     SpatialIndex() = default;
-    // Over points (copied); cell_nm <= 0: chosen from the density.
-    explicit SpatialIndex(std::vector<Vec3> points, double cell_nm = 0);
+    // Over points (their positions are copied in cell order); cell_nm <= 0:
+    // chosen from the density.
+    explicit SpatialIndex(const std::vector<Vec3>& points, double cell_nm = 0);
     // Over the element centres of level l of g (indices are the level's).
     static SpatialIndex of_level(const Genome& g, LevelId l, double cell_nm = 0);
 
-    size_t size() const { return order_.size(); }
+    size_t size() const { return n_; }
     double cell_nm() const { return cell_; }
 
     // Calls f(index, squared distance) for every point within radius of p
@@ -60,27 +64,31 @@ public:
     int cells_z() const { return nz_; }
     size_t cell_id(int x, int y, int z) const { return (static_cast<size_t>(z) * ny_ + y) * nx_ + x; }
     // Points of cell id: slots [cell_begin()[id], cell_begin()[id + 1]) of
-    // order() (the point indices) and sorted() (their positions).
+    // order() (the point indices, ascending within a cell) and position(slot).
     const std::vector<uint32_t>& cell_begin() const { return cell_begin_; }
-    const std::vector<uint32_t>& order() const { return order_; }
-    const std::vector<Vec3>& sorted() const { return sorted_; }
+    const uint32_t* order() const { return order_.get(); }
+    Vec3 position(size_t slot) const { return {sorted_[slot].x, sorted_[slot].y, sorted_[slot].z}; }
     // Lower corner of cell (x, y, z) in nm.
     Vec3 cell_lo(int x, int y, int z) const;
 
 private:
+    struct Pt {  // no initialisers: the buffers are filled once, not zeroed first
+        float x, y, z;
+    };
+    size_t n_ = 0;
     Vec3 lo_{};
     double cell_ = 1;
     int nx_ = 0, ny_ = 0, nz_ = 0;
     std::vector<uint32_t> cell_begin_;  // cells + 1 offsets into order_
-    std::vector<uint32_t> order_;       // point indices, by cell, ascending within a cell
-    std::vector<Vec3> sorted_;          // their positions, in the same order (contiguous per cell)
+    std::unique_ptr<uint32_t[]> order_;  // point indices, by cell, ascending within a cell
+    std::unique_ptr<Pt[]> sorted_;       // their positions, in the same order (contiguous per cell)
 };
 
 // --- inline -----------------------------------------------------------------
 
 template <class F>
 void SpatialIndex::for_each_within(Vec3 p, double radius, F&& f) const {
-    if (order_.empty() || !(radius >= 0)) return;
+    if (n_ == 0 || !(radius >= 0)) return;
     const Cell a = cell_of(Vec3{p.x - static_cast<float>(radius), p.y - static_cast<float>(radius), p.z - static_cast<float>(radius)});
     const Cell b = cell_of(Vec3{p.x + static_cast<float>(radius), p.y + static_cast<float>(radius), p.z + static_cast<float>(radius)});
     const double r2 = radius * radius;
@@ -89,7 +97,7 @@ void SpatialIndex::for_each_within(Vec3 p, double radius, F&& f) const {
             for (int x = a.x; x <= b.x; ++x) {
                 const size_t id = cell_id(x, y, z);
                 for (uint32_t k = cell_begin_[id]; k < cell_begin_[id + 1]; ++k) {
-                    const Vec3 q = sorted_[k];
+                    const Pt q = sorted_[k];
                     const double dx = double{q.x} - p.x, dy = double{q.y} - p.y, dz = double{q.z} - p.z;
                     const double d2 = dx * dx + dy * dy + dz * dz;
                     if (d2 <= r2) f(order_[k], d2);

@@ -1,6 +1,7 @@
 // The viewer's logic without a window: the gene table and cytobands, the
 // search box, the camera controller (zoom, orbit, pan, click, flights),
 // input to actions, the hover text, the script parser and expectations.
+#include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
 
@@ -486,4 +487,36 @@ TEST(CameraPath, KeyframesRoundTripAndTheTourPassesThroughThem) {
                             R"({"keyframes": [{"scale": "x"}]})", R"({"keyframes": [{"seconds": -1}]})"})
         EXPECT_THROW(app::parse_path(bad, "p.json"), std::invalid_argument) << bad;
     EXPECT_THROW(app::CameraPath(g, app::parse_path(R"({"keyframes": [{"focus": "chrZ"}]})", "p"), p), std::invalid_argument);
+}
+
+TEST(AppGenes, NearestAgreesWithAFullScan) {
+    // nearest() scans only the genes that can be among the nearest; a full
+    // scan of the chromosome, sorted by (distance, rank), must give the same.
+    const auto& t = app::GeneTable::builtin();
+    uint64_t state = 12345;
+    auto next = [&state](uint64_t n) {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return (state >> 33) % n;
+    };
+    for (const char* chrom : {"chr1", "chr7", "chr17", "chrY", "chrM", "chrNone"}) {
+        for (int q = 0; q < 300; ++q) {
+            const auto begin = static_cast<uint32_t>(next(260'000'000));
+            const auto end = begin + static_cast<uint32_t>(q % 3 == 0 ? 1 : next(q % 3 == 1 ? 50'000 : 5'000'000));
+            const size_t limit = 1 + next(10);
+            std::vector<app::NearGene> want;
+            for (const auto& g : t.genes())
+                if (g.chrom == chrom)
+                    want.push_back({&g, end <= g.start ? g.start - end + 1 : begin >= g.end ? begin - g.end + 1 : 0});
+            std::sort(want.begin(), want.end(), [](const app::NearGene& a, const app::NearGene& b) {
+                return a.distance_bp != b.distance_bp ? a.distance_bp < b.distance_bp : a.gene->rank < b.gene->rank;
+            });
+            if (want.size() > limit) want.resize(limit);
+            const auto got = t.nearest(chrom, begin, end, limit);
+            ASSERT_EQ(got.size(), want.size()) << chrom << ":" << begin << "-" << end;
+            for (size_t i = 0; i < got.size(); ++i) {
+                EXPECT_EQ(got[i].gene, want[i].gene) << chrom << ":" << begin << "-" << end << " #" << i;
+                EXPECT_EQ(got[i].distance_bp, want[i].distance_bp);
+            }
+        }
+    }
 }
