@@ -1,16 +1,19 @@
 // Benchmarks of the genome core: whole-genome generation, native save and
-// load, GSS and .3dg parse throughput (MB/s), and peak memory. Numbers go
+// load, GSS and .3dg parse throughput (MB/s), peak memory, and the spatial
+// queries (the nucleosome index, neighbours, a distance map, P(s)). Numbers go
 // into docs/BENCHMARKS.md (run: build/release/bench/st_bench).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
 #include <filesystem>
 
+#include "core/analysis/genome_stats.hpp"
 #include "core/io/gss.hpp"
 #include "core/io/native.hpp"
 #include "core/io/tdg.hpp"
 #include "core/io/text.hpp"
 #include "core/synth/fill.hpp"
+#include "core/query/query.hpp"
 #include "core/synth/generator.hpp"
 
 using namespace st;
@@ -170,6 +173,77 @@ void BM_FilledCellNativeReload(benchmark::State& st) {
     st.counters["MB"] = static_cast<double>(std::filesystem::file_size(p)) / 1e6;
 }
 BENCHMARK(BM_FilledCellNativeReload)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->UseRealTime();
+
+// --- queries on the built-in genome (30 million nucleosomes) ---------------------
+
+// The grid over every nucleosome centre, built once per (genome, level).
+void BM_QueryIndexNucleosomes(benchmark::State& st) {
+    const Genome& g = human();
+    for (auto _ : st) {
+        const auto index = query::SpatialIndex::of_level(g, LevelId::Nucleosome);
+        benchmark::DoNotOptimize(index.order());
+        st.counters["cell_nm"] = index.cell_nm();
+    }
+    st.counters["nucleosomes"] = static_cast<double>(g.level(LevelId::Nucleosome).size());
+}
+BENCHMARK(BM_QueryIndexNucleosomes)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->UseRealTime();
+
+// neighbours of a gene (EGFR, 193 kb: about 1,000 nucleosomes per copy, both
+// copies) within 300 nm at the nucleosome level, with the nearest genes per run.
+void BM_QueryNeighboursEgfr300nm(benchmark::State& st) {
+    const Genome& g = human();
+    static const auto index = query::SpatialIndex::of_level(g, LevelId::Nucleosome);
+    const auto region = query::parse_region("EGFR", g);
+    query::NeighbourOptions o;
+    o.radius_nm = 300;
+    uint64_t found = 0, runs = 0;
+    for (auto _ : st) {
+        const auto n = query::neighbours(g, index, LevelId::Nucleosome, region, o);
+        found = runs = 0;
+        for (const auto& c : n.copies) found += c.elements, runs += c.runs.size();
+    }
+    st.counters["neighbours"] = static_cast<double>(found);
+    st.counters["runs"] = static_cast<double>(runs);
+}
+BENCHMARK(BM_QueryNeighboursEgfr300nm)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A point (the covering nucleosome's centre) within 300 nm.
+void BM_QueryNeighboursPoint300nm(benchmark::State& st) {
+    const Genome& g = human();
+    static const auto index = query::SpatialIndex::of_level(g, LevelId::Nucleosome);
+    const auto region = query::parse_region("chr7#0:55,000,000", g);
+    query::NeighbourOptions o;
+    o.radius_nm = 300;
+    uint64_t found = 0;
+    for (auto _ : st) found = query::neighbours(g, index, LevelId::Nucleosome, region, o).copies[0].elements;
+    st.counters["neighbours"] = static_cast<double>(found);
+}
+BENCHMARK(BM_QueryNeighboursPoint300nm)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The 100 kb distance map of chr1 (2,490 x 2,490 per copy, both copies).
+void BM_QueryDistanceMapChr1(benchmark::State& st) {
+    const Genome& g = human();
+    const auto region = query::parse_region("chr1", g);
+    int n = 0;
+    for (auto _ : st) {
+        const auto maps = query::distance_maps(g, region, 100'000);
+        n = maps[0].n;
+        benchmark::DoNotOptimize(maps[1].distance_nm.data());
+    }
+    st.counters["bins"] = n;
+}
+BENCHMARK(BM_QueryDistanceMapChr1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// P(s) genome-wide and per chromosome (100 kb beads, 300 anchors per copy).
+void BM_QueryContactProbability(benchmark::State& st) {
+    const Genome& g = human();
+    analysis::ContactOptions o;
+    o.per_chromosome = true;
+    double slope = 0;
+    for (auto _ : st) slope = analysis::contact_probability(g, o).slope;
+    st.counters["slope"] = slope;
+}
+BENCHMARK(BM_QueryContactProbability)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

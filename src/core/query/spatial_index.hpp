@@ -5,13 +5,16 @@
 // Why a grid and not a k-d tree (nanoflann): the points are nearly uniform
 // in density (chromatin fills its territories), so a grid with a few points
 // per cell answers a radius query by visiting only the cells that meet the
-// sphere, with no tree descent; it is built in two linear passes (about a
-// second for the 30 million nucleosomes of the built-in genome, where a k-d
-// tree sorts them log n times), takes 16 bytes per point (its index and a copy of its
-// position in cell order, so a cell's points are contiguous) plus 4 per cell, and needs no dependency. The cell size is chosen from the density
-// (kPointsPerCell on average over the box) and does not limit the radius;
-// a given cell size is raised where it would make more than 8 cells a point.
-// The counting sort runs on up to 8 threads (the order is the same).
+// sphere, with no tree descent, and its cells give the bounds a query over
+// a whole region needs (query/neighbours.cpp); it is built in two linear
+// passes of a counting sort (a k-d tree sorts its points log n times: 30
+// million nucleosomes take 1.6 s of CPU here), on up to 8 threads with the
+// same result; it takes 16 bytes a point (the index and a copy of the
+// position in cell order, so a cell's points are contiguous) plus 4 a
+// cell; and it needs no dependency. The cell size is chosen from the
+// density (kPointsPerCell on average over the box) and does not limit the
+// radius; a given cell size is raised where it would make more than 8
+// cells a point.
 // GL-free, no I/O.
 #pragma once
 
