@@ -186,7 +186,7 @@ void BM_QueryIndexNucleosomes(benchmark::State& st) {
     }
     st.counters["nucleosomes"] = static_cast<double>(g.level(LevelId::Nucleosome).size());
 }
-BENCHMARK(BM_QueryIndexNucleosomes)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->UseRealTime();
+BENCHMARK(BM_QueryIndexNucleosomes)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
 // neighbours of a gene (EGFR, 193 kb: about 1,000 nucleosomes per copy, both
 // copies) within 300 nm at the nucleosome level, with the nearest genes per run.
