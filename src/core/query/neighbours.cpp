@@ -184,7 +184,16 @@ CopyNeighbours one_copy(const Genome& g, const SpatialIndex& index, LevelId leve
                         found.push_back({e, bound, false});
                         continue;
                     }
-                    const auto hit = qgrid.nearest(index.position(s), radius);
+                    // The element's own bounds first: within the radius of the
+                    // centre's nearest, or too far from it for any to be.
+                    const Vec3 p = index.position(s);
+                    const double to_centre = st::distance(p, lo + Vec3{h, h, h});
+                    if (centre.distance - to_centre - kSlackNm > radius) continue;
+                    if (st::distance(p, query[centre.index]) + kSlackNm <= radius) {
+                        found.push_back({e, static_cast<float>(std::max(0.0, centre.distance - to_centre - kSlackNm)), false});
+                        continue;
+                    }
+                    const auto hit = qgrid.nearest(p, radius);
                     if (hit.index != SpatialIndex::kNone) found.push_back({e, static_cast<float>(hit.distance), true});
                 }
             }

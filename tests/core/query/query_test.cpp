@@ -422,6 +422,61 @@ TEST(QueryNeighbours, AgreeWithBruteForceOnTheMiniGenome) {
     check_neighbours_against_brute_force(mini(), 1000, 300, 11);
 }
 
+TEST(QueryNeighbours, RangesAgreeWithBruteForceOnTheMiniGenome) {
+    // A range: the distance of an element is its minimum over the range's elements.
+    const Genome& g = mini();
+    const LevelId l = LevelId::Nucleosome;
+    const Level& lv = g.level(l);
+    const SpatialIndex index = SpatialIndex::of_level(g, l);
+    Rng rng(21);
+    NeighbourOptions o;
+    o.radius_nm = 200;
+    for (int q = 0; q < 100; ++q) {
+        const auto e = static_cast<uint32_t>(rng.uniform() * static_cast<double>(lv.size() - 200));
+        const uint32_t chrom = chromosome_of(g, l, e);
+        const Chromosome& c = g.chromosomes[chrom];
+        const uint32_t begin = lv.start[e], end = std::min(c.length, begin + 10'000);
+        const RegionSet rs = parse_region(fmt_region(c.name, c.copy_index, begin) + "-" + std::to_string(end), g, test_genes());
+        const auto got = neighbours(g, index, l, rs, o, nullptr).copies[0];
+        const Range self = got.query_elements;
+        ASSERT_EQ(self.begin, e);
+        // Brute force, with a box around the range to skip most elements quickly.
+        Vec3 blo = lv.pos[self.begin], bhi = blo;
+        for (uint32_t i = self.begin; i < self.end; ++i) {
+            blo = {std::min(blo.x, lv.pos[i].x), std::min(blo.y, lv.pos[i].y), std::min(blo.z, lv.pos[i].z)};
+            bhi = {std::max(bhi.x, lv.pos[i].x), std::max(bhi.y, lv.pos[i].y), std::max(bhi.z, lv.pos[i].z)};
+        }
+        const auto r = static_cast<float>(o.radius_nm);
+        std::vector<std::pair<uint32_t, double>> want;
+        for (uint32_t i = 0; i < lv.size(); ++i) {
+            const Vec3 p = lv.pos[i];
+            if ((i >= self.begin && i < self.end) || p.x < blo.x - r || p.y < blo.y - r || p.z < blo.z - r || p.x > bhi.x + r ||
+                p.y > bhi.y + r || p.z > bhi.z + r)
+                continue;
+            double best = 1e30;
+            for (uint32_t j = self.begin; j < self.end; ++j) {
+                const double dx = double{p.x} - lv.pos[j].x, dy = double{p.y} - lv.pos[j].y, dz = double{p.z} - lv.pos[j].z;
+                best = std::min(best, dx * dx + dy * dy + dz * dz);
+            }
+            if (best <= o.radius_nm * o.radius_nm) want.push_back({i, std::sqrt(best)});
+        }
+        ASSERT_EQ(got.elements, want.size()) << "range " << q;
+        size_t k = 0;
+        for (const auto& run : got.runs) {
+            double best = 1e30;
+            for (uint32_t i = run.elements.begin; i < run.elements.end; ++i, ++k) {
+                ASSERT_EQ(want[k].first, i);
+                best = std::min(best, want[k].second);
+            }
+            EXPECT_NEAR(run.min_distance_nm, best, 1e-3);
+            const Vec3 np = lv.pos[run.nearest];
+            double nd = 1e30;
+            for (uint32_t j = self.begin; j < self.end; ++j) nd = std::min<double>(nd, st::distance(np, lv.pos[j]));
+            EXPECT_NEAR(nd, best, 1e-3);  // the run's nearest element is at that distance
+        }
+    }
+}
+
 TEST(QueryNeighbours, AgreeWithBruteForceOnTheBuiltInGenome) {
     // The whole built-in genome at the nucleosome level (30 million): fewer centres.
     const Genome g = synth::generate(synth::GeneratorOptions{});
