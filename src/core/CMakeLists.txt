@@ -6,6 +6,7 @@
 #   st_template_io  the nucleosome template reader on bytes (gemmi; C++17)
 #   st_molecule     nucleosome frames, linker DNA, the built-in template
 #   st_frame        the frame module (src/core/frame/*.cpp), when present
+#   st_plot         figures (heat maps, line and bar plots) and colour maps
 #   st_query        spatial queries (src/core/query)
 #
 # Everything that touches the file system is in st_io_files, which the CLI,
@@ -117,6 +118,19 @@ target_include_directories(st_molecule PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(st_molecule PUBLIC st_core st_template_io PRIVATE st_warnings)
 st_core_library(st_molecule)
 
+# st_plot: figures as RGBA images (heat maps, line and bar plots, colour
+# bars) and colour maps, GL-free and file-free (the caller writes the PNG).
+add_library(st_plot STATIC
+  plot/colour_map.cpp
+  plot/colour_map_data.cpp
+  plot/text.cpp
+  plot/draw.cpp
+  plot/plot.cpp)
+# stb_easy_font is header-only: its include path, no library.
+target_include_directories(st_plot PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${STB_INCLUDE_DIRS})
+target_link_libraries(st_plot PUBLIC st_core PRIVATE st_warnings fmt::fmt)
+st_core_library(st_plot)
+
 # st_frame: the frame layer (render plan + genome + assets + viewport ->
 # Frame), GL-free. It may link st_core and st_molecule, never st_io_files:
 # no htslib, no POSIX file calls. The poison and link checks cover it.
@@ -129,7 +143,7 @@ add_library(st_frame STATIC
   frame/frame_json.cpp
   frame/pick.cpp)
 target_include_directories(st_frame PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(st_frame PUBLIC st_core PRIVATE st_molecule st_warnings glm::glm nlohmann_json::nlohmann_json PkgConfig::STB)
+target_link_libraries(st_frame PUBLIC st_core PRIVATE st_plot st_molecule st_warnings glm::glm nlohmann_json::nlohmann_json)
 st_core_library(st_frame)
 
 # st_app: what the interactive viewer does that is not drawing: the camera
