@@ -8,7 +8,7 @@ target_link_libraries(st_cli_common PUBLIC st_core st_io_files st_molecule st_fr
                       PRIVATE st_warnings nlohmann_json::nlohmann_json)
 
 add_executable(scaletrotter main.cpp commands.cpp render_commands.cpp query_commands.cpp summary.cpp)
-target_link_libraries(scaletrotter PRIVATE st_cli_common st_query st_app st_warnings nlohmann_json::nlohmann_json)
+target_link_libraries(scaletrotter PRIVATE st_cli_common st_query st_plot st_app st_warnings nlohmann_json::nlohmann_json)
 if(TARGET st_viewer)
   target_link_libraries(scaletrotter PRIVATE st_viewer)
   target_compile_definitions(scaletrotter PRIVATE ST_HAVE_VIEWER=1)

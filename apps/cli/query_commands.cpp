@@ -3,6 +3,7 @@
 #include "query_commands.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
@@ -14,6 +15,8 @@
 #include "core/analysis/genome_stats.hpp"
 #include "core/app/search.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/png.hpp"
+#include "core/plot/plot.hpp"
 #include "core/query/query.hpp"
 #include "options.hpp"
 
@@ -23,7 +26,7 @@ namespace {
 using nlohmann::json;
 
 constexpr int kTextMatrixMax = 24;     // maps up to this many bins are printed whole
-constexpr uint32_t kDefaultBinBp = 100'000;
+constexpr int kRadialBarPx = 28;         // width per copy of the radial bar plot
 
 // --- option parsing (usage errors: exit 2) ---------------------------------------
 
@@ -62,10 +65,12 @@ CLI::Validator level_check() {
         "", "LEVEL");
 }
 
-CLI::Validator tsv_check() {
+bool is_png(const std::string& path) { return path.ends_with(".png"); }
+
+CLI::Validator output_check() {
     return CLI::Validator(
         [](std::string& v) -> std::string {
-            return v.ends_with(".tsv") ? std::string() : fmt::format("'{}': the output is a .tsv file", v);
+            return v.ends_with(".tsv") || is_png(v) ? std::string() : fmt::format("'{}': the output is a .tsv table or a .png figure", v);
         },
         "", "FILE");
 }
@@ -113,6 +118,11 @@ void write_file(const std::string& path, const std::string& text) {
     f.write(text);
     f.commit();
     spdlog::info("wrote {}", path);
+}
+
+void write_figure(const std::string& path, const plot::Image& img) {
+    io::write_png(path, img.width, img.height, img.rgba);
+    spdlog::info("wrote {} ({} x {})", path, img.width, img.height);
 }
 
 double ms_since(std::chrono::steady_clock::time_point t) {
@@ -332,6 +342,29 @@ void print_maps_text(const Genome& g, const std::vector<query::CopyMap>& maps, c
     }
 }
 
+// The copies' maps side by side, axes in Mb, one colour bar.
+plot::Image maps_figure(const Genome& g, const query::RegionSet& rs, const std::vector<query::CopyMap>& maps,
+                        const std::vector<std::vector<float>>& values, bool contact, double radius_nm) {
+    std::vector<plot::HeatMap> panels;
+    for (size_t k = 0; k < maps.size(); ++k) {
+        const Chromosome& c = g.chromosomes[maps[k].region.chromosome];
+        panels.push_back({fmt::format("{}#{} ({})", c.name, c.copy_index, copy_name(c.copy)), maps[k].n, values[k],
+                          maps[k].axis_begin_bp(), maps[k].axis_end_bp()});
+    }
+    plot::HeatMapStyle style;
+    style.title = fmt::format("{} map of {}, {} kb bins ({} level)", contact ? "contact" : "distance", rs.text,
+                              maps.empty() ? 0 : maps[0].resolution_bp / 1000, maps.empty() ? "" : level_name(maps[0].level));
+    if (contact) {
+        style.value_label = fmt::format("contact (< {:g} nm)", radius_nm);
+        style.lo = 0;
+        style.hi = 1;
+    } else {
+        style.value_label = "distance (nm)";
+        style.reverse = true;  // near is bright
+    }
+    return plot::heat_maps(panels, style);
+}
+
 void add_map(CLI::App* query, Action& action, bool contact) {
     auto c = std::make_shared<Common>();
     auto r = std::make_shared<std::string>();
@@ -347,7 +380,7 @@ void add_map(CLI::App* query, Action& action, bool contact) {
         ->capture_default_str()
         ->check(bp_check());
     if (contact) sub->add_option("--radius", *radius, "contact radius: 150nm, 0.15um or 150 (nm)")->required()->check(length_check());
-    sub->add_option("-o,--output", *out, "write the maps to a .tsv file")->check(tsv_check());
+    sub->add_option("-o,--output", *out, "write the maps to a .tsv table or a .png figure (copies side by side)")->check(output_check());
     sub->callback([&action, c, r, bin, radius, out, contact] {
         action = [c, r, bin, radius, out, contact] {
             const LoadedGenome l = load(*c);
@@ -359,7 +392,11 @@ void add_map(CLI::App* query, Action& action, bool contact) {
             std::vector<std::vector<float>> values;
             for (const auto& m : maps) values.push_back(contact ? query::contact_map(m, radius_nm) : m.distance_nm);
             const std::string what = contact ? fmt::format("contact (distance < {:g} nm: 1, else 0)", radius_nm) : "distance (nm)";
-            if (!out->empty()) write_file(*out, maps_tsv(g, maps, values, what));
+            if (is_png(*out)) {
+                write_figure(*out, maps_figure(g, rs, maps, values, contact, radius_nm));
+            } else if (!out->empty()) {
+                write_file(*out, maps_tsv(g, maps, values, what));
+            }
             if (c->json) {
                 json head = {{"command", contact ? "contact-map" : "distance-map"}, {"genome", l.source},
                              {"region", region_set_json(rs)}, {"resolution_bp", res}, {"value", contact ? "contact" : "distance_nm"}};
@@ -383,6 +420,47 @@ json bins_json(const std::vector<analysis::ContactBin>& bins) {
     return out;
 }
 
+// Chromosomes drawn besides the genome-wide curve (those the genome has).
+constexpr std::array<std::string_view, 4> kPsChromosomes = {"chr1", "chr7", "chr18", "chr19"};
+
+// log-log P(s): genome-wide and a few chromosomes, the genome-wide fit dashed over its range.
+plot::Image ps_figure(const analysis::ContactProbability& ps, const analysis::ContactOptions& o) {
+    plot::LinePlot lp;
+    lp.title = fmt::format("P(s): {} kb beads, contact < {:.0f} nm", o.bead_bp / 1000, ps.contact_radius_nm);
+    lp.x_label = "genomic separation s (bp)";
+    lp.y_label = "P(s)";
+    lp.log_x = lp.log_y = true;
+    auto curve = [](const std::string& name, const std::vector<analysis::ContactBin>& bins, plot::Rgb8 colour) {
+        plot::Series se;
+        se.name = name;
+        se.colour = colour;
+        for (const auto& b : bins)
+            if (b.contacts > 0) se.x.push_back(b.s_bp), se.y.push_back(b.p());
+        return se;
+    };
+    lp.series.push_back(curve("genome-wide", ps.bins, plot::category_colour(0)));
+    size_t colour = 1;
+    for (const auto& ch : ps.chromosomes)
+        if (std::find(kPsChromosomes.begin(), kPsChromosomes.end(), ch.name) != kPsChromosomes.end()) {
+            auto se = curve(ch.name, ch.bins, plot::category_colour(colour++));
+            se.points = false;
+            lp.series.push_back(std::move(se));
+        }
+    if (std::isfinite(ps.slope)) {
+        plot::Series fit;
+        fit.name = fmt::format("fit {:g}-{:g} Mb: slope {:.2f}", o.fit_min_bp / 1e6, o.fit_max_bp / 1e6, ps.slope);
+        fit.colour = {0, 0, 0};
+        fit.points = false;
+        fit.dashed = true;
+        for (double sx : {o.fit_min_bp, o.fit_max_bp}) {
+            fit.x.push_back(sx);
+            fit.y.push_back(std::exp(ps.intercept + ps.slope * std::log(sx)));
+        }
+        lp.series.push_back(std::move(fit));
+    }
+    return plot::line_plot(lp);
+}
+
 void add_ps(CLI::App* query, Action& action) {
     auto c = std::make_shared<Common>();
     auto bin = std::make_shared<std::string>("100kb");
@@ -396,7 +474,7 @@ void add_ps(CLI::App* query, Action& action) {
     sub->add_option("--radius", *radius, "contact radius (150nm, 0.15um, 150)")
         ->default_str("twice the median step between consecutive beads")
         ->check(length_check());
-    sub->add_option("-o,--output", *out, "write the curves to a .tsv file")->check(tsv_check());
+    sub->add_option("-o,--output", *out, "write the curves to a .tsv table or a .png figure (log-log, with the fit)")->check(output_check());
     sub->callback([&action, c, bin, radius, out] {
         action = [c, bin, radius, out] {
             const LoadedGenome l = load(*c);
@@ -406,7 +484,9 @@ void add_ps(CLI::App* query, Action& action) {
             if (!radius->empty()) o.contact_radius_nm = query::parse_length_nm(*radius);
             o.per_chromosome = true;
             const auto ps = analysis::contact_probability(g, o);
-            if (!out->empty()) {
+            if (is_png(*out)) {
+                write_figure(*out, ps_figure(ps, o));
+            } else if (!out->empty()) {
                 std::string t = fmt::format("# P(s): contact probability of beads of {} bp within {:g} nm, against separation s (bp)\n",
                                             o.bead_bp, ps.contact_radius_nm);
                 t += "chromosome\ts_bp\ts_min_bp\ts_max_bp\tpairs\tcontacts\tp\n";
@@ -451,13 +531,24 @@ void add_radial(CLI::App* query, Action& action) {
     auto out = std::make_shared<std::string>();
     auto* sub = query->add_subcommand("radial", "mean radial position of each chromosome copy (1: the 99th-percentile distance from the centre) against gene density");
     add_common(sub, *c);
-    sub->add_option("-o,--output", *out, "write the table to a .tsv file")->check(tsv_check());
+    sub->add_option("-o,--output", *out, "write the table to a .tsv file or a .png bar plot")->check(output_check());
     sub->callback([&action, c, out] {
         action = [c, out] {
             const LoadedGenome l = load(*c);
             const Genome& g = l.genome;
             const auto ro = analysis::radial_order(g, analysis::genes_per_mb(g, query::gene_counts(app::GeneTable::builtin())));
-            if (!out->empty()) {
+            if (is_png(*out)) {
+                plot::BarPlot bp;
+                bp.title = fmt::format("radial position per copy (1 = {:.0f} nm), rho {:.2f}", ro.scale_nm, ro.rho);
+                bp.y_label = "mean distance from centre (rel.)";
+                for (const auto& cr : ro.copies) {
+                    bp.labels.push_back(copy_label(g, cr.chromosome));
+                    bp.values.push_back(cr.mean_radius);
+                    bp.colours.push_back(plot::category_colour(g.chromosomes[cr.chromosome].copy_index));
+                }
+                bp.width = std::max(bp.width, static_cast<int>(ro.copies.size()) * kRadialBarPx);
+                write_figure(*out, plot::bar_plot(bp));
+            } else if (!out->empty()) {
                 std::string t = fmt::format("# mean distance from the nucleus centre per copy, over the {} level: relative to {:.1f} nm (99th percentile) and in nm; gene density in genes per Mb\n",
                                             level_name(ro.level), ro.scale_nm);
                 t += "chromosome\tcopy\tmean_radius\tmean_radius_nm\tgenes_per_mb\n";

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `scaletrotter query ...` as a user and a script call it: every command's
-# JSON keys, the TSV files, and the exit status (0 ok, 1 a region that does
+# JSON keys, the TSV and PNG files, and the exit status (0 ok, 1 a region that does
 # not exist or lies outside its chromosome, 2 wrong usage), on the mini
 # built-in genome (cached, as info takes it) and on a .3dg excerpt.
 set -u
@@ -136,6 +136,22 @@ expect_eq radial-tsv-rows "$(grep -vc '^#' "$tmp/radial.tsv")" 47
 check radial-text 0 "$bin" query radial $mini
 expect_text radial-text-rho "$tmp/out" "Spearman rho"
 check radial-bad-output 2 "$bin" query radial $mini -o "$tmp/radial.txt"
+
+# PNG figures through st_plot: files that are PNGs of a plausible size.
+expect_png() {  # name file min_width
+  local w
+  w=$(od -An -tu1 -j16 -N4 "$2" 2>/dev/null | awk '{print $1*16777216 + $2*65536 + $3*256 + $4}')
+  if [ "$(head -c 4 "$2" 2>/dev/null | od -An -c | tr -d ' ')" = "211PNG" ] && [ "${w:-0}" -ge "$3" ]; then pass=$((pass+1));
+  else fail=$((fail+1)); echo "FAIL $1: $2 is not a PNG at least $3 wide (width ${w:-none})"; fi
+}
+check distance-map-png 0 "$bin" query distance-map chr21 --bin 50kb $mini -o "$tmp/map.png"
+expect_png distance-map-png-file "$tmp/map.png" 1200   # two 600 px panels side by side
+check contact-map-png 0 "$bin" query contact-map chr21#0 --radius 150nm --bin 50kb $mini -o "$tmp/contact.png"
+expect_png contact-map-png-file "$tmp/contact.png" 600
+check ps-png 0 "$bin" query ps $mini -o "$tmp/ps.png"
+expect_png ps-png-file "$tmp/ps.png" 900
+check radial-png 0 "$bin" query radial $mini -o "$tmp/radial.png"
+expect_png radial-png-file "$tmp/radial.png" 1000
 
 echo "cli_query_test: $pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -79,7 +79,7 @@ struct PairCounts {
 // Log bins of the separations and the slope over the fit range.
 struct Binned {
     std::vector<ContactBin> bins;
-    double slope = 0;
+    double slope = 0, intercept = 0;
     int fit_bins = 0;
 };
 
@@ -117,6 +117,7 @@ Binned bin_and_fit(const PairCounts& at, const std::vector<int>& bin_of, int nbi
     out.fit_bins = m;
     const double den = m * sxx - sx * sx;
     out.slope = m >= 2 && den > 0 ? (m * sxy - sx * sy) / den : std::numeric_limits<double>::quiet_NaN();
+    out.intercept = m >= 2 && den > 0 ? (sy - out.slope * sx) / m : std::numeric_limits<double>::quiet_NaN();
     return out;
 }
 
@@ -219,10 +220,11 @@ ContactProbability contact_probability(const Genome& g, const ContactOptions& o)
     Binned whole = bin_and_fit(all, bin_of, nbins, o);
     out.bins = std::move(whole.bins);
     out.slope = whole.slope;
+    out.intercept = whole.intercept;
     out.fit_bins = whole.fit_bins;
     for (size_t k = 0; k < names.size(); ++k) {
         Binned one = bin_and_fit(per_name[k], bin_of, nbins, o);
-        out.chromosomes.push_back({names[k], per_name[k].anchors, std::move(one.bins), one.slope, one.fit_bins});
+        out.chromosomes.push_back({names[k], per_name[k].anchors, std::move(one.bins), one.slope, one.intercept, one.fit_bins});
     }
     return out;
 }

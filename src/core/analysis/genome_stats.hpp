@@ -57,6 +57,7 @@ struct ChromosomeContacts {
     uint64_t anchors = 0;
     std::vector<ContactBin> bins;
     double slope = 0;  // NaN if < 2 bins in the fit range
+    double intercept = 0;  // of the fit: ln P = intercept + slope ln s (s in bp)
     int fit_bins = 0;
 };
 
@@ -69,6 +70,7 @@ struct ContactProbability {
     double contact_radius_nm = 0;
     std::vector<ContactBin> bins;       // non-empty bins, by separation
     double slope = 0;                   // d log P / d log s over the fit range (NaN if < 2 bins)
+    double intercept = 0;               // of the fit: ln P = intercept + slope ln s (s in bp)
     int fit_bins = 0;
     std::vector<ChromosomeContacts> chromosomes;  // with per_chromosome: by first appearance in g
 };

@@ -32,7 +32,7 @@ int axis_cell(float v, float lo, double cell, int n) {
 
 }  // namespace
 
-SpatialIndex::SpatialIndex(const std::vector<Vec3>& points, double cell_nm) {
+SpatialIndex::SpatialIndex(std::span<const Vec3> points, double cell_nm) {
     n_ = points.size();
     if (n_ == 0) return;
     Vec3 lo = points[0], hi = points[0];
@@ -91,8 +91,7 @@ SpatialIndex::SpatialIndex(const std::vector<Vec3>& points, double cell_nm) {
 }
 
 SpatialIndex SpatialIndex::of_level(const Genome& g, LevelId l, double cell_nm) {
-    static const std::vector<Vec3> none;
-    return SpatialIndex(g.has(l) ? g.level(l).pos : none, cell_nm);
+    return SpatialIndex(g.has(l) ? g.level(l).pos.span() : std::span<const Vec3>{}, cell_nm);
 }
 
 SpatialIndex::Cell SpatialIndex::cell_of(Vec3 p) const {

@@ -20,6 +20,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "core/model/genome.hpp"
@@ -34,7 +35,7 @@ public:
     SpatialIndex() = default;
     // Over points (their positions are copied in cell order); cell_nm <= 0:
     // chosen from the density.
-    explicit SpatialIndex(const std::vector<Vec3>& points, double cell_nm = 0);
+    explicit SpatialIndex(std::span<const Vec3> points, double cell_nm = 0);
     // Over the element centres of level l of g (indices are the level's).
     static SpatialIndex of_level(const Genome& g, LevelId l, double cell_nm = 0);
 

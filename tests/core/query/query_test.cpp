@@ -653,6 +653,13 @@ TEST(QueryContactProbability, HilbertChainFallsAsTheFractalGlobule) {
         ys.push_back(hits_in[k] / pairs_in[k]);
     }
     EXPECT_NEAR(ps.slope, fit_slope(xs, ys), 0.1);
+    // The fitted line passes through the mean of the fitted bins (in log-log).
+    double mx = 0, my = 0;
+    int m = 0;
+    for (const auto& b : ps.bins)
+        if (b.s_bp >= o.fit_min_bp && b.s_bp <= o.fit_max_bp && b.contacts > 0) mx += std::log(b.s_bp), my += std::log(b.p()), ++m;
+    ASSERT_EQ(m, ps.fit_bins);
+    EXPECT_NEAR(ps.intercept + ps.slope * mx / m, my / m, 1e-9);
     // Per chromosome: the same pairs split by chromosome, each a fractal globule too.
     ASSERT_EQ(ps.chromosomes.size(), 2u);
     EXPECT_EQ(ps.chromosomes[0].name, "chr1");
