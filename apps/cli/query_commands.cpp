@@ -546,6 +546,14 @@ void add_radial(CLI::App* query, Action& action) {
                     bp.values.push_back(cr.mean_radius);
                     bp.colours.push_back(plot::category_colour(g.chromosomes[cr.chromosome].copy_index));
                 }
+                for (uint16_t k = 0; k < 2; ++k)
+                    for (const auto& cr : ro.copies)
+                        if (g.chromosomes[cr.chromosome].copy_index == k) {
+                            const Copy cp = g.chromosomes[cr.chromosome].copy;
+                            bp.legend.push_back({fmt::format("#{}{}", k, cp == Copy::Unknown ? "" : fmt::format(" ({})", copy_name(cp))), {}, {},
+                                                 plot::category_colour(k)});
+                            break;
+                        }
                 bp.width = std::max(bp.width, static_cast<int>(ro.copies.size()) * kRadialBarPx);
                 write_figure(*out, plot::bar_plot(bp));
             } else if (!out->empty()) {

@@ -218,6 +218,7 @@ void draw_legend(Image& img, const PlotArea& box, const std::vector<const Series
         const int x0 = box.x0 + kLegendPadPx, x1 = x0 + kSwatchPx;
         if (s->line) draw::line(img, x0, y, x1, y, {s->colour, kLinePx, s->dashed}, box);
         if (s->points) draw::disc(img, (x0 + x1) / 2.0, y, kMarkerRadiusPx, s->colour, box);
+        if (!s->line && !s->points) draw::fill(img, {x0, y - kLegendRowPx / 3, x1, y + kLegendRowPx / 3}, s->colour);  // a bar's swatch
         text(img, x1 + kGapPx, y - label_h() / 2, s->name, style(kLabelScale, 0, 0));
         y += kLegendRowPx;
     }
@@ -502,7 +503,9 @@ Image bar_plot(const BarPlot& p, PlotArea* area_out) {
     std::vector<double> nt = nice_ticks(vr.lo, vr.hi);
     const double step = nt.size() > 1 ? nt[1] - nt[0] : 1;
     const double y_lo = vr.lo < 0 ? std::floor(vr.lo / step - 1e-9) * step : 0;
-    const double y_hi = std::ceil(vr.hi / step - 1e-9) * step;
+    double y_hi = std::ceil(vr.hi / step - 1e-9) * step;
+    // Headroom over the bars for the legend, a quarter of the axis in whole steps.
+    if (!p.legend.empty()) y_hi += std::ceil(0.25 * (y_hi - y_lo) / step - 1e-9) * step;
     Axis ya{y_lo, y_hi, false, 0, 1};
     const std::vector<Tick> yt = linear_ticks(y_lo, y_hi);
 
@@ -549,6 +552,13 @@ Image bar_plot(const BarPlot& p, PlotArea* area_out) {
     if (!p.title.empty()) text(img, (area.x0 + area.x1) / 2, kMarginPx, p.title, style(kTitleScale, 0.5, 0));
     if (!p.y_label.empty())
         text(img, kMarginPx, (area.y0 + area.y1) / 2, p.y_label, style(kLabelScale, 0, 0.5, TextDir::up));
+    std::vector<Series> swatches = p.legend;
+    std::vector<const Series*> named;
+    for (Series& sw : swatches) {
+        sw.line = sw.points = false;
+        if (!sw.name.empty()) named.push_back(&sw);
+    }
+    if (!named.empty()) draw_legend(img, place_legend(img, area, legend_size(named)), named);
     if (area_out) *area_out = area;
     return img;
 }

@@ -93,6 +93,7 @@ struct BarPlot {
     std::vector<std::string> labels;
     std::vector<double> values;
     std::vector<Rgb8> colours;     // one per bar, or one for all, or none (category_colour(0))
+    std::vector<Series> legend;    // named swatches (only name and colour are used), in a corner off the bars
     int width = 1000, height = 500;
 };
 

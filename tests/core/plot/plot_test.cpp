@@ -275,6 +275,39 @@ TEST(PlotBar, BarsRiseToTheirValues) {
     save(img, "st_plot_bars.png");
 }
 
+// A legend of named swatches sits in headroom above the tallest bar: every
+// bar keeps its full height, and the legend's colours show above the bars.
+TEST(PlotBar, LegendInHeadroomCoversNoBar) {
+    BarPlot p;
+    const Rgb8 a_col = category_colour(0), b_col = category_colour(1);
+    for (int i = 0; i < 30; ++i) {
+        p.labels.push_back("c" + std::to_string(i));
+        p.values.push_back(0.9);
+        p.colours.push_back(i % 2 ? b_col : a_col);
+    }
+    p.legend = {{"first", {}, {}, a_col}, {"second", {}, {}, b_col}};
+    PlotArea a;
+    const Image img = bar_plot(p, &a);
+    const double slot = (a.x1 - a.x0) / 30.0;
+    int top_of_bars = a.y1;
+    for (int i = 0; i < 30; ++i) {
+        const int x = static_cast<int>(std::lround(a.x0 + slot * (i + 0.5)));
+        int y = a.y1 - 1;
+        while (y >= a.y0 && px(img, x, y) == p.colours[static_cast<size_t>(i)]) --y;
+        top_of_bars = std::min(top_of_bars, y + 1);
+        EXPECT_GT(a.y1 - 1 - y, (a.y1 - a.y0) * 0.6) << i;  // 0.9 of an axis of at most 1.5
+    }
+    int swatch_a = 0, swatch_b = 0;
+    for (int y = a.y0; y < top_of_bars; ++y)
+        for (int x = a.x0; x < a.x1; ++x) {
+            swatch_a += px(img, x, y) == a_col;
+            swatch_b += px(img, x, y) == b_col;
+        }
+    EXPECT_GT(swatch_a, 100);
+    EXPECT_GT(swatch_b, 100);
+    save(img, "st_plot_bar_legend.png");
+}
+
 TEST(PlotTicks, NiceStepsAndLabels) {
     EXPECT_EQ(nice_ticks(0, 10), (std::vector<double>{0, 2, 4, 6, 8, 10}));
     const std::vector<double> t = nice_ticks(0.013, 0.087);
