@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
@@ -17,6 +18,8 @@
 #include "core/io/atomic_file.hpp"
 #include "core/io/png.hpp"
 #include "core/plot/plot.hpp"
+#include "core/track/aggregate.hpp"
+#include "core/track/track_files.hpp"
 #include "core/query/query.hpp"
 #include "options.hpp"
 
@@ -526,17 +529,28 @@ void add_ps(CLI::App* query, Action& action) {
 
 // --- radial -----------------------------------------------------------------------------
 
+constexpr double kTopDecile = 0.1;  // --track: the fraction of the track's strongest elements
+
 void add_radial(CLI::App* query, Action& action) {
     auto c = std::make_shared<Common>();
     auto out = std::make_shared<std::string>();
+    auto track_file = std::make_shared<std::string>();
     auto* sub = query->add_subcommand("radial", "mean radial position of each chromosome copy (1: the 99th-percentile distance from the centre) against gene density");
     add_common(sub, *c);
     sub->add_option("-o,--output", *out, "write the table to a .tsv file or a .png bar plot")->check(output_check());
-    sub->callback([&action, c, out] {
-        action = [c, out] {
+    sub->add_option("--track", *track_file, "also the mean radial position of a track's top decile (a BED, bedGraph or bigWig file, or 'cpg')");
+    sub->callback([&action, c, out, track_file] {
+        action = [c, out, track_file] {
             const LoadedGenome l = load(*c);
             const Genome& g = l.genome;
             const auto ro = analysis::radial_order(g, analysis::genes_per_mb(g, query::gene_counts(app::GeneTable::builtin())));
+            std::optional<analysis::RadialOfValues> top;
+            std::string track_name;
+            if (!track_file->empty()) {
+                const track::Track t = track::load_track(*track_file);
+                track_name = t.name.empty() ? *track_file : t.name;
+                top = analysis::radial_of_top(g, ro.level, track::level_means(g, ro.level, t), ro.scale_nm, kTopDecile);
+            }
             if (is_png(*out)) {
                 plot::BarPlot bp;
                 bp.title = fmt::format("radial position per copy (1 = {:.0f} nm), rho {:.2f}", ro.scale_nm, ro.rho);
@@ -554,11 +568,25 @@ void add_radial(CLI::App* query, Action& action) {
                                                  plot::category_colour(k)});
                             break;
                         }
+                if (top) {
+                    const plot::Rgb8 tc = plot::category_colour(2), ac = plot::category_colour(3);
+                    bp.labels.push_back("top 10%");
+                    bp.values.push_back(top->top_mean);
+                    bp.colours.push_back(tc);
+                    bp.labels.push_back("all");
+                    bp.values.push_back(top->all_mean);
+                    bp.colours.push_back(ac);
+                    bp.legend.push_back({fmt::format("{}: top decile", track_name), {}, {}, tc});
+                    bp.legend.push_back({fmt::format("{}: all with a value", track_name), {}, {}, ac});
+                }
                 bp.width = std::max(bp.width, static_cast<int>(ro.copies.size()) * kRadialBarPx);
                 write_figure(*out, plot::bar_plot(bp));
             } else if (!out->empty()) {
                 std::string t = fmt::format("# mean distance from the nucleus centre per copy, over the {} level: relative to {:.1f} nm (99th percentile) and in nm; gene density in genes per Mb\n",
                                             level_name(ro.level), ro.scale_nm);
+                if (top)
+                    t += fmt::format("# {}: top decile (value >= {:g}, {} elements) mean_radius {:.4f}; every element with a value ({}) {:.4f}\n",
+                                     track_name, top->threshold, top->top, top->top_mean, top->with_value, top->all_mean);
                 t += "chromosome\tcopy\tmean_radius\tmean_radius_nm\tgenes_per_mb\n";
                 for (const auto& cr : ro.copies)
                     t += fmt::format("{}\t{}\t{:.4f}\t{:.1f}\t{:.2f}\n", g.chromosomes[cr.chromosome].name, g.chromosomes[cr.chromosome].copy_index,
@@ -573,6 +601,10 @@ void add_radial(CLI::App* query, Action& action) {
                     cs.push_back({{"chromosome", g.chromosomes[cr.chromosome].name}, {"copy", g.chromosomes[cr.chromosome].copy_index},
                                   {"mean_radius", cr.mean_radius}, {"mean_radius_nm", cr.mean_radius * ro.scale_nm},
                                   {"genes_per_mb", cr.gene_density}});
+                if (top)
+                    j["track"] = {{"name", track_name}, {"top_fraction", kTopDecile}, {"threshold", top->threshold},
+                                  {"top_mean_radius", top->top_mean}, {"all_mean_radius", top->all_mean},
+                                  {"top_elements", top->top}, {"elements_with_value", top->with_value}};
                 std::cout << j.dump(2) << "\n";
                 return 0;
             }
@@ -582,6 +614,9 @@ void add_radial(CLI::App* query, Action& action) {
                 std::cout << fmt::format("{:<10} {:>6.3f} {:>8.0f} {:>10.1f}\n", copy_label(g, cr.chromosome), cr.mean_radius,
                                          cr.mean_radius * ro.scale_nm, cr.gene_density);
             std::cout << fmt::format("Spearman rho (gene density against centrality): {:.3f}\n", ro.rho);
+            if (top)
+                std::cout << fmt::format("{}: top decile (>= {:g}, {} elements) at r {:.3f}; every element with a value ({}) at r {:.3f}\n",
+                                         track_name, top->threshold, top->top, top->top_mean, top->with_value, top->all_mean);
             return 0;
         };
     });

@@ -136,6 +136,13 @@ expect_eq radial-tsv-rows "$(grep -vc '^#' "$tmp/radial.tsv")" 47
 check radial-text 0 "$bin" query radial $mini
 expect_text radial-text-rho "$tmp/out" "Spearman rho"
 check radial-bad-output 2 "$bin" query radial $mini -o "$tmp/radial.txt"
+# A track's top decile (ties at the threshold included): CpG-rich DNA lies
+# inward in the built-in genomes (gene-dense territories are central).
+check radial-track 0 "$bin" query radial $mini --track cpg --json
+expect_eq radial-track-keys "$(jq -r '.track | keys | join(",")' "$tmp/out")" "all_mean_radius,elements_with_value,name,threshold,top_elements,top_fraction,top_mean_radius"
+expect_eq radial-track-decile "$(jq '.track.top_elements * 10 >= .track.elements_with_value and .track.top_elements * 4 < .track.elements_with_value' "$tmp/out")" true
+expect_eq radial-track-inward "$(jq '.track.top_mean_radius < .track.all_mean_radius' "$tmp/out")" true
+check radial-track-missing 1 "$bin" query radial $mini --track "$tmp/none.bedGraph"
 
 # PNG figures through st_plot: files that are PNGs of a plausible size.
 expect_png() {  # name file min_width

@@ -2,6 +2,7 @@
 #include "core/analysis/genome_stats.hpp"
 
 #include <algorithm>
+#include <fmt/format.h>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -292,6 +293,35 @@ RadialOrder radial_order(const Genome& g, const std::map<std::string, double>& g
         minus_r.push_back(-cr.mean_radius);
     }
     out.rho = spearman(dens, minus_r);
+    return out;
+}
+
+RadialOfValues radial_of_top(const Genome& g, LevelId level, std::span<const float> values, double scale_nm,
+                             double top_fraction) {
+    const Level& lv = g.level(level);
+    if (values.size() != lv.size())
+        throw std::invalid_argument(fmt::format("{} values for the {} elements of the {} level", values.size(), lv.size(),
+                                                level_name(level)));
+    std::vector<float> finite;
+    finite.reserve(values.size());
+    for (float v : values)
+        if (std::isfinite(v)) finite.push_back(v);
+    if (finite.empty()) throw std::invalid_argument(fmt::format("no element of the {} level has a value", level_name(level)));
+    const auto k = static_cast<size_t>(std::ceil((1.0 - std::clamp(top_fraction, 0.0, 1.0)) * static_cast<double>(finite.size() - 1) - 1e-9));
+    std::nth_element(finite.begin(), finite.begin() + static_cast<long>(k), finite.end());
+    RadialOfValues out;
+    out.threshold = finite[k];
+    double top = 0, all = 0;
+    for (size_t i = 0; i < lv.size(); ++i) {
+        if (!std::isfinite(values[i])) continue;
+        const Vec3 p = lv.pos[i];
+        const double r = std::sqrt(double{p.x} * p.x + double{p.y} * p.y + double{p.z} * p.z) / scale_nm;
+        all += r;
+        ++out.with_value;
+        if (values[i] >= out.threshold) top += r, ++out.top;
+    }
+    out.top_mean = top / static_cast<double>(out.top);
+    out.all_mean = all / static_cast<double>(out.with_value);
     return out;
 }
 

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <map>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -109,6 +110,23 @@ struct RadialOrder {
 
 // Distances from the nucleus centre, the origin of the genome's frame (the
 // generator's nucleus centre; the centroid of an imported structure).
+// The radial position of a signal's strongest elements: the mean distance
+// from the centre (relative to scale_nm, as RadialOrder's) of the elements
+// of `level` whose value (one per element, NaN: no value) is at or above
+// the (1 - top_fraction) quantile of the finite values, and of every element
+// with a value, for comparison. Elements tied at the threshold are all
+// counted among the top (a track of 1 Mb windows gives many equal values).
+struct RadialOfValues {
+    double threshold = 0;        // the value at the quantile
+    double top_mean = 0;         // mean relative radius of the top elements
+    double all_mean = 0;         // of every element with a value
+    uint64_t top = 0, with_value = 0;
+};
+// Throws std::invalid_argument when values.size() differs from the level's
+// or no element has a value.
+RadialOfValues radial_of_top(const Genome& g, LevelId level, std::span<const float> values, double scale_nm,
+                             double top_fraction = 0.1);
+
 // Copies whose name is not in genes_per_mb are left out.
 RadialOrder radial_order(const Genome& g, const std::map<std::string, double>& genes_per_mb,
                          const RadialOptions& o = {});

@@ -504,8 +504,12 @@ Image bar_plot(const BarPlot& p, PlotArea* area_out) {
     const double step = nt.size() > 1 ? nt[1] - nt[0] : 1;
     const double y_lo = vr.lo < 0 ? std::floor(vr.lo / step - 1e-9) * step : 0;
     double y_hi = std::ceil(vr.hi / step - 1e-9) * step;
-    // Headroom over the bars for the legend, a quarter of the axis in whole steps.
-    if (!p.legend.empty()) y_hi += std::ceil(0.25 * (y_hi - y_lo) / step - 1e-9) * step;
+    // Headroom over the bars for the legend, in whole steps: 30% of the axis
+    // for every two entries (a legend row is about a tenth of a default plot's height).
+    if (!p.legend.empty()) {
+        const double rows = std::ceil(static_cast<double>(p.legend.size()) / 2.0);
+        y_hi += std::ceil(0.3 * rows * (y_hi - y_lo) / step - 1e-9) * step;
+    }
     Axis ya{y_lo, y_hi, false, 0, 1};
     const std::vector<Tick> yt = linear_ticks(y_lo, y_hi);
 

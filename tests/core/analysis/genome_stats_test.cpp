@@ -105,3 +105,39 @@ TEST(GenomeStats, BuiltInRadialOrder) {
     EXPECT_EQ(ro.level, LevelId::Fiber);
     EXPECT_GE(ro.rho, 0.6);
 }
+
+// A track's top decile, by hand: ten loci on the x axis at 1..10 nm with
+// values 10..1 (the innermost strongest) and one without a value; scale
+// 10 nm. The top decile is the locus with value 10 (radius 0.1); all ten
+// with a value average 0.55.
+TEST(GenomeStats, RadialOfATracksTopDecile) {
+    Genome g;
+    g.level_count = 2;
+    g.chromosomes.push_back({"chr1", Copy::Maternal, 0, 1100});
+    Level& c = g.levels[0];
+    c.pos = {{0, 0, 0}};
+    c.start = {0};
+    c.end = {1100};
+    c.uniform_radius = 10;
+    Level& l = g.levels[1];
+    l.uniform_radius = 0.5f;
+    std::vector<float> values;
+    for (int i = 0; i < 11; ++i) {
+        l.pos.push_back({static_cast<float>(i + 1), 0, 0});
+        l.start.push_back(static_cast<uint32_t>(100 * i));
+        l.parent.push_back(0);
+        values.push_back(i < 10 ? static_cast<float>(10 - i) : NAN);
+    }
+    ASSERT_EQ(finish_levels(g), "");
+    const auto r = analysis::radial_of_top(g, LevelId::Locus, values, 10.0, 0.1);
+    EXPECT_EQ(r.threshold, 10.f);
+    EXPECT_EQ(r.top, 1u);
+    EXPECT_EQ(r.with_value, 10u);
+    EXPECT_DOUBLE_EQ(r.top_mean, 0.1);
+    EXPECT_DOUBLE_EQ(r.all_mean, 0.55);
+    const auto third = analysis::radial_of_top(g, LevelId::Locus, values, 10.0, 0.3);  // values 10, 9, 8
+    EXPECT_EQ(third.top, 3u);
+    EXPECT_DOUBLE_EQ(third.top_mean, 0.2);
+    EXPECT_THROW(analysis::radial_of_top(g, LevelId::Locus, std::vector<float>(3, 1.f), 10.0), std::invalid_argument);
+    EXPECT_THROW(analysis::radial_of_top(g, LevelId::Locus, std::vector<float>(11, NAN), 10.0), std::invalid_argument);
+}
