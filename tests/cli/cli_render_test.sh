@@ -4,11 +4,7 @@ set -u
 bin=${ST_BIN:?}; structures=${ST_STRUCTURES:?}
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 export XDG_CACHE_HOME=$tmp/cache
-pass=0; fail=0
-check() { local name=$1 want=$2; shift 2; "$@" >"$tmp/out" 2>"$tmp/err"; local got=$?
-  if [ "$got" = "$want" ]; then pass=$((pass+1)); else fail=$((fail+1)); echo "FAIL $name: status $got, expected $want"; cat "$tmp/err"; fi; }
-expect_eq() { if [ "$2" = "$3" ]; then pass=$((pass+1)); else fail=$((fail+1)); echo "FAIL $1: got '$2', expected '$3'"; fi; }
-expect_text() { if grep -qF -- "$3" "$2"; then pass=$((pass+1)); else fail=$((fail+1)); echo "FAIL $1: '$3' not in output:"; head -20 "$2"; fi; }
+. "$(dirname "$0")/lib.sh"
 
 check plan-json 0 "$bin" plan --preset mini --scale 2.5 --focus chr7 --json
 expect_eq plan-level "$(jq -r .level "$tmp/out")" chromosome-detail

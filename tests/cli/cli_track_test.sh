@@ -6,18 +6,7 @@ set -u
 bin=${ST_BIN:?}; data=${ST_DATA:?}
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 export XDG_CACHE_HOME=$tmp/cache
-pass=0; fail=0
-check() {  # name expected_status command...
-  local name=$1 want=$2; shift 2
-  "$@" >"$tmp/out" 2>"$tmp/err"; local got=$?
-  if [ "$got" = "$want" ]; then pass=$((pass+1)); else fail=$((fail+1)); echo "FAIL $name: status $got, expected $want"; cat "$tmp/err"; fi
-}
-expect_text() {  # name file text
-  if grep -qF -- "$3" "$2"; then pass=$((pass+1)); else fail=$((fail+1)); echo "FAIL $1: '$3' not in output:"; head -20 "$2"; fi
-}
-expect_eq() {  # name got want
-  if [ "$2" = "$3" ]; then pass=$((pass+1)); else fail=$((fail+1)); echo "FAIL $1: got '$2', expected '$3'"; fi
-}
+. "$(dirname "$0")/lib.sh"
 mini=(--preset mini)
 map=viridis; other=magma
 

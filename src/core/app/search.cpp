@@ -35,22 +35,9 @@ std::string with_commas(uint64_t v) {
 }
 
 int64_t parse_bp(std::string_view text) {
-    std::string t;
-    for (char c : io::trim(text))
-        if (c != ',' && c != '_') t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    double mult = 1;
-    auto strip = [&](std::string_view suffix, double m) {
-        if (t.size() > suffix.size() && t.ends_with(suffix)) {
-            t.resize(t.size() - suffix.size());
-            mult = m;
-            return true;
-        }
-        return false;
-    };
-    strip("mb", 1e6) || strip("kb", 1e3) || strip("bp", 1) || strip("m", 1e6) || strip("k", 1e3);
-    const auto v = io::parse_double(t);
+    const auto v = io::parse_with_unit(text, {{"mb", 1e6}, {"kb", 1e3}, {"bp", 1}, {"m", 1e6}, {"k", 1e3}}, ",_");
     if (!v || *v < 0 || !std::isfinite(*v)) throw std::invalid_argument(fmt::format("'{}' is not a position (e.g. 55,000,000 or 55.2Mb)", text));
-    return static_cast<int64_t>(std::llround(*v * mult));
+    return static_cast<int64_t>(std::llround(*v));
 }
 
 SearchHit search(std::string_view text, const Genome& g, const GeneTable& genes) {

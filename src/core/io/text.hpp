@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <fast_float/fast_float.h>
 #include <optional>
+#include <cctype>
+#include <initializer_list>
 #include <span>
 #include <string>
 #include <string_view>
@@ -66,6 +68,31 @@ inline std::optional<uint64_t> parse_uint(std::string_view s) {
 
 // Splits on runs of spaces and tabs; returns the number of fields written
 // (at most max); *more is set when there were more fields than max.
+// A number with an optional unit suffix ("55.2Mb", "300nm"): the number
+// times the first suffix of `units` that the text ends with (1 when none
+// does). Case-insensitive, spaces around ignored, and the characters in
+// `ignore` (e.g. "," in "55,000,000") skipped. nullopt when no number is left.
+struct UnitSuffix {
+    std::string_view suffix;  // lower case
+    double multiplier;
+};
+inline std::optional<double> parse_with_unit(std::string_view text, std::initializer_list<UnitSuffix> units,
+                                             std::string_view ignore = {}) {
+    std::string t;
+    for (char c : trim(text))
+        if (ignore.find(c) == std::string_view::npos) t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    double mult = 1;
+    for (const UnitSuffix& u : units)
+        if (t.size() > u.suffix.size() && std::string_view(t).ends_with(u.suffix)) {
+            t.resize(t.size() - u.suffix.size());
+            mult = u.multiplier;
+            break;
+        }
+    const auto v = parse_double(trim(t));
+    if (!v) return std::nullopt;
+    return *v * mult;
+}
+
 inline size_t split_fields(std::string_view s, std::string_view* out, size_t max, bool* more = nullptr) {
     size_t n = 0;
     size_t i = 0;

@@ -134,22 +134,10 @@ RegionSet parse_region(std::string_view text, const Genome& g, const app::GeneTa
 }
 
 double parse_length_nm(std::string_view text) {
-    std::string t;
-    for (char c : io::trim(text)) t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    double mult = 1;
-    auto strip = [&](std::string_view suffix, double m) {
-        if (t.size() > suffix.size() && t.ends_with(suffix)) {
-            t.resize(t.size() - suffix.size());
-            mult = m;
-            return true;
-        }
-        return false;
-    };
-    strip("nm", 1) || strip("um", 1e3) || strip("\xc2\xb5m", 1e3) || strip("mm", 1e6);
-    const auto v = io::parse_double(io::trim(t));
+    const auto v = io::parse_with_unit(text, {{"nm", 1}, {"um", 1e3}, {"\xc2\xb5m", 1e3}, {"mm", 1e6}});
     if (!v || !std::isfinite(*v) || !(*v > 0))
         throw std::invalid_argument(fmt::format("'{}' is not a length (e.g. 300nm, 0.3um or 300)", text));
-    return *v * mult;
+    return *v;
 }
 
 Range elements_in(const Genome& g, LevelId l, const Region& r) {
