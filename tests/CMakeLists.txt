@@ -20,7 +20,8 @@ add_executable(st_tests
   core/plot/plot_test.cpp
   core/app/app_test.cpp
   core/track/track_test.cpp
-  core/query/query_test.cpp)
+  core/query/query_test.cpp
+  core/query/picks_test.cpp)
 target_link_libraries(st_tests PRIVATE st_query st_app st_track st_frame st_plot st_molecule st_io_files st_core st_warnings_base GTest::gtest_main)
 target_compile_definitions(st_tests PRIVATE
   ST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -180,7 +180,8 @@ add_library(st_query STATIC
   query/spatial_index.cpp
   query/distance.cpp
   query/neighbours.cpp
-  query/maps.cpp)
+  query/maps.cpp
+  query/picks.cpp)
 target_include_directories(st_query PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(st_query PUBLIC st_core st_app PRIVATE st_warnings fmt::fmt)
 st_core_library(st_query)

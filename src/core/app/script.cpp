@@ -109,12 +109,13 @@ std::vector<ScriptStep> parse_script(std::string_view text, const std::string& n
         } else if (c == "log-memory") {
             s.op = ScriptStep::Op::LogMemory;
         } else if (c == "expect") {
-            need(2, "expect focus|level|scale|scale-rising|scale-falling|error|no-error|genome|generated|not-generated|blank|drawn ...");
+            need(2, "expect focus|level|scale|scale-rising|scale-falling|error|no-error|genome|generated|not-generated|blank|drawn|measured|neighbours|track|colour-map|map-row|highlights ...");
             s.op = ScriptStep::Op::Expect;
             s.text = w[1];
             s.args.assign(w.begin() + 2, w.end());
             const std::string& e = s.text;
-            if (e == "focus" || e == "level" || e == "genome") need(3, "expect focus|level|genome VALUE");
+            if (e == "focus" || e == "level" || e == "genome" || e == "track" || e == "colour-map")
+                need(3, "expect focus|level|genome|track|colour-map VALUE");
             else if (e == "memory-within") {
                 need(3, "expect memory-within PERCENT");
                 std::string pct = w[2];
@@ -122,15 +123,50 @@ std::vector<ScriptStep> parse_script(std::string_view text, const std::string& n
                 s.args[0] = pct;
                 number(pct, where);
             }
-            else if (e == "scale") {
-                need(4, "expect scale < X | expect scale > X");
-                if (w[2] != "<" && w[2] != ">") throw std::invalid_argument(fmt::format("{}: expect scale < X or > X", where));
+            else if (e == "scale" || e == "neighbours" || e == "highlights") {
+                need(4, "expect scale|neighbours|highlights < X | > X");
+                if (w[2] != "<" && w[2] != ">") throw std::invalid_argument(fmt::format("{}: expect {} < X or > X", where, e));
                 number(w[3], where);
+            } else if (e == "measured") {
+                if (w.size() != 2 && (w.size() != 4 || (w[2] != "<" && w[2] != ">")))
+                    throw std::invalid_argument(fmt::format("{}: usage: expect measured [< X | > X]", where));
+                if (w.size() == 4) number(w[3], where);
             } else if (e != "scale-rising" && e != "scale-falling" && e != "error" && e != "no-error" && e != "generated" &&
-                       e != "not-generated" && e != "blank" && e != "drawn")
+                       e != "not-generated" && e != "blank" && e != "drawn" && e != "map-row")
                 throw std::invalid_argument(fmt::format("{}: unknown expectation '{}'", where, e));
             if (e == "level" && !scale::semantic_from_name(w[2]))
                 throw std::invalid_argument(fmt::format("{}: unknown level '{}'", where, w[2]));
+        } else if (c == "tool") {
+            need(2, "tool navigate|measure|neighbours");
+            if (w[1] != "navigate" && w[1] != "measure" && w[1] != "neighbours")
+                throw std::invalid_argument(fmt::format("{}: tool '{}' is not navigate, measure or neighbours", where, w[1]));
+            s.op = ScriptStep::Op::Tool;
+            s.text = w[1];
+        } else if (c == "radius") {
+            need(2, "radius NM");
+            s.op = ScriptStep::Op::Radius;
+            s.x = number(w[1], where);
+            if (s.x <= 0) throw std::invalid_argument(fmt::format("{}: the radius is > 0 nm", where));
+        } else if (c == "track" || c == "colour-map") {
+            need(2, "track PATH | colour-map NAME");
+            s.op = c == "track" ? ScriptStep::Op::Track : ScriptStep::Op::ColourMap;
+            s.text = rest(line, c);
+        } else if (c == "track-range") {
+            need(3, "track-range LO HI");
+            s.op = ScriptStep::Op::TrackRange;
+            s.x = number(w[1], where);
+            s.x1 = number(w[2], where);
+            if (!(s.x >= 0 && s.x < s.x1 && s.x1 <= 100)) throw std::invalid_argument(fmt::format("{}: track-range LO HI: 0 <= LO < HI <= 100", where));
+        } else if (c == "show-panels") {
+            s.op = ScriptStep::Op::ShowPanels;
+        } else if (c == "map") {
+            s.op = ScriptStep::Op::Map;
+        } else if (c == "map-hover") {
+            need(3, "map-hover I J");
+            s.op = ScriptStep::Op::MapHover;
+            s.x = number(w[1], where);
+            s.y = number(w[2], where);
+            if (s.x < 0 || s.y < 0) throw std::invalid_argument(fmt::format("{}: map-hover I J: bins from 0", where));
         } else if (c == "quit") {
             s.op = ScriptStep::Op::Quit;
         } else {
@@ -167,6 +203,32 @@ std::string check(const ScriptStep& s, const ViewState& v) {
         const bool ok = s.args[0] == "<" ? v.scale < x : v.scale > x;
         return ok ? "" : line + fmt::format("expected scale {} {}, found {:.4f}", s.args[0], x, v.scale);
     }
+    if (e == "measured") {
+        if (v.measured_nm < 0) return line + "expected a measurement of two picked elements; there is none";
+        if (s.args.empty()) return "";
+        const double x = *io::parse_double(s.args[1]);
+        const bool ok = s.args[0] == "<" ? v.measured_nm < x : v.measured_nm > x;
+        return ok ? "" : line + fmt::format("expected a measured distance {} {} nm, found {:.1f} nm", s.args[0], x, v.measured_nm);
+    }
+    if (e == "neighbours") {
+        const double x = *io::parse_double(s.args[1]);
+        const bool ok = v.neighbours >= 0 && (s.args[0] == "<" ? static_cast<double>(v.neighbours) < x : static_cast<double>(v.neighbours) > x);
+        return ok ? "" : line + fmt::format("expected neighbours {} {}, found {}", s.args[0], x,
+                                            v.neighbours < 0 ? std::string("none asked for") : std::to_string(v.neighbours));
+    }
+    if (e == "map-row") return v.map_row >= 0 ? "" : line + "expected a marked row of the distance map; none is";
+    if (e == "highlights") {
+        const double x = *io::parse_double(s.args[1]);
+        const auto n = static_cast<double>(v.highlights);
+        return (s.args[0] == "<" ? n < x : n > x) ? "" : line + fmt::format("expected highlights {} {}, found {}", s.args[0], x, v.highlights);
+    }
+    if (e == "track") {
+        std::string want;
+        for (const auto& a : s.args) want += (want.empty() ? "" : " ") + a;
+        return v.track == want ? "" : line + fmt::format("expected track '{}' shown, found {}", want, v.track.empty() ? "none" : "'" + v.track + "'");
+    }
+    if (e == "colour-map")
+        return v.colour_map == s.args[0] ? "" : line + fmt::format("expected colour map {}, found {}", s.args[0], v.colour_map.empty() ? "none" : v.colour_map);
     if (e == "scale-rising" || e == "scale-falling") {
         const auto& h = v.scale_history;
         if (h.size() < 2) return line + fmt::format("expected the scale to change over several frames, {} drawn since the mark", h.size());

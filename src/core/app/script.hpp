@@ -19,6 +19,17 @@
 //   expect scale-rising | expect scale-falling   since the last mark
 //   expect error [TEXT] | expect no-error | expect genome NAME
 //   expect memory-within PERCENT    resident memory within PERCENT of mark-memory's
+//   tool navigate|measure|neighbours  the Tools panel's mode (clicks measure or find neighbours)
+//   radius NM                       the neighbours tool's radius
+//   expect measured [< X | > X]     a measurement of two picks is shown (its distance in nm)
+//   expect neighbours > N | < N     the neighbours tool found more (fewer) than N elements
+//   track PATH | colour-map NAME    the Track panel: open a track file (or a built-in), its colour map
+//   track-range LO HI               its clip percentiles
+//   expect track NAME | expect colour-map MAP   the frame shows track NAME (the rest of the line), in colour map MAP
+//   map | map-hover I J             the distance-map panel of the focus copy; the cursor on its cell (I, J)
+//   show-panels                     open the panel window (scripts start with it collapsed), for screenshots of the UI
+//   expect map-row                  a 3D click marked a row of the map
+//   expect highlights > N | < N     regions drawn in the highlight colour
 //   quit
 //
 // Parsing and the expectations are here (GL-free, tested); the viewer
@@ -35,15 +46,15 @@
 namespace st::app {
 
 struct ScriptStep {
-    enum class Op { Wheel, Move, Click, Drag, Key, Type, Search, Open, Wait, WaitIdle, Screenshot, Mark, MarkMemory, LogMemory, FrameTimes, Expect, Quit };
+    enum class Op { Wheel, Move, Click, Drag, Key, Type, Search, Open, Wait, WaitIdle, Screenshot, Mark, MarkMemory, LogMemory, FrameTimes, Expect, Tool, Radius, Track, ColourMap, TrackRange, Map, MapHover, ShowPanels, Quit };
     Op op = Op::Quit;
     int line = 0;
-    double x = 0, y = 0, x1 = 0, y1 = 0;  // positions; Wheel: x = notches; Wait: x = seconds
+    double x = 0, y = 0, x1 = 0, y1 = 0;  // positions; Wheel: x = notches; Wait: x = seconds; Radius: x = nm; TrackRange: x, x1; MapHover: x, y = I, J
     int steps = 0;                        // Drag: intermediate moves
     bool fine = false;                    // Wheel
     Button button = Button::Left;         // Drag
     KeyEvent key;                         // Key
-    std::string text;                     // Type, Search, Open, Screenshot (path), Expect (what)
+    std::string text;                     // Type, Search, Open, Screenshot (path), Expect (what), Tool (mode), Track, ColourMap
     std::vector<std::string> args;        // Expect: the rest of the line
     int width = 0, height = 0;            // Screenshot: offscreen size (0: the window's)
 };
@@ -64,6 +75,11 @@ struct ViewState {
     std::string generated;            // the status bar's generated-detail note, "" if none in view
     std::string blank;                // the window's message for a level with no data, "" if drawn
     uint64_t instances = 0;           // elements in the last frame
+    double measured_nm = -1;          // the measure tool's distance, -1: no measurement
+    int64_t neighbours = -1;          // elements the neighbours tool found, -1: none asked
+    std::string track, colour_map;    // the track the frame shows and its colour map, "" if none
+    int map_row = -1;                 // the distance map's marked row, -1: none
+    size_t highlights = 0;            // highlight regions drawn
 };
 
 // "" when the expectation holds, else what was expected and what was found.

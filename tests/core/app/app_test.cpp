@@ -445,6 +445,64 @@ TEST(Script, ExpectationsSayWhatTheyFound) {
     EXPECT_NE(app::check(m[1], v).find("mark-memory"), std::string::npos);
 }
 
+TEST(Script, ToolsAndTheirExpectations) {
+    const auto s = app::parse_script("tool measure\nradius 250\nexpect measured\nexpect measured < 500\nexpect neighbours > 0\n", "t");
+    ASSERT_EQ(s.size(), 5u);
+    EXPECT_EQ(s[0].op, app::ScriptStep::Op::Tool);
+    EXPECT_EQ(s[0].text, "measure");
+    EXPECT_EQ(s[1].op, app::ScriptStep::Op::Radius);
+    EXPECT_DOUBLE_EQ(s[1].x, 250);
+    app::ViewState v;  // nothing measured, no neighbours asked for
+    EXPECT_NE(app::check(s[2], v).find("there is none"), std::string::npos);
+    EXPECT_NE(app::check(s[4], v).find("none asked for"), std::string::npos);
+    v.measured_nm = 612;
+    v.neighbours = 0;
+    EXPECT_EQ(app::check(s[2], v), "");
+    EXPECT_NE(app::check(s[3], v).find("found 612.0 nm"), std::string::npos);
+    EXPECT_NE(app::check(s[4], v).find("found 0"), std::string::npos);
+    v.measured_nm = 300;
+    v.neighbours = 12;
+    EXPECT_EQ(app::check(s[3], v), "");
+    EXPECT_EQ(app::check(s[4], v), "");
+    const auto t = app::parse_script("track /tmp/a b.bedgraph\ncolour-map magma\ntrack-range 5 95\nexpect track CpG density\nexpect colour-map magma\n", "t");
+    EXPECT_EQ(t[0].op, app::ScriptStep::Op::Track);
+    EXPECT_EQ(t[0].text, "/tmp/a b.bedgraph");
+    EXPECT_EQ(t[1].op, app::ScriptStep::Op::ColourMap);
+    EXPECT_EQ(t[1].text, "magma");
+    EXPECT_DOUBLE_EQ(t[2].x, 5);
+    EXPECT_DOUBLE_EQ(t[2].x1, 95);
+    EXPECT_NE(app::check(t[3], v).find("found none"), std::string::npos);
+    v.track = "CpG density";
+    v.colour_map = "viridis";
+    EXPECT_EQ(app::check(t[3], v), "");
+    v.track = "CpG";
+    EXPECT_NE(app::check(t[3], v).find("found 'CpG'"), std::string::npos);
+    EXPECT_NE(app::check(t[4], v).find("found viridis"), std::string::npos);
+    v.colour_map = "magma";
+    EXPECT_EQ(app::check(t[4], v), "");
+    const auto mp = app::parse_script("map\nmap-hover 3 7\nexpect map-row\nexpect highlights > 1\nshow-panels\n", "m");
+    EXPECT_EQ(mp[4].op, app::ScriptStep::Op::ShowPanels);
+    EXPECT_EQ(mp[0].op, app::ScriptStep::Op::Map);
+    EXPECT_EQ(mp[1].op, app::ScriptStep::Op::MapHover);
+    EXPECT_DOUBLE_EQ(mp[1].y, 7);
+    EXPECT_NE(app::check(mp[2], v), "");
+    v.map_row = 0;
+    EXPECT_EQ(app::check(mp[2], v), "");
+    v.highlights = 1;
+    EXPECT_NE(app::check(mp[3], v).find("found 1"), std::string::npos);
+    v.highlights = 2;
+    EXPECT_EQ(app::check(mp[3], v), "");
+    for (const char* bad : {"map-hover 1", "map-hover -1 2", "expect highlights", "tool lasso", "radius 0", "radius", "expect measured = 3", "expect neighbours 3", "track-range 50 10", "colour-map",
+                            "expect track"}) {
+        try {
+            app::parse_script(std::string("wait 1\n") + bad + "\n", "t.txt");
+            ADD_FAILURE() << bad;
+        } catch (const std::invalid_argument& e) {
+            EXPECT_NE(std::string(e.what()).find("t.txt line 2"), std::string::npos) << e.what();
+        }
+    }
+}
+
 TEST(CameraPath, KeyframesRoundTripAndTheTourPassesThroughThem) {
     const Genome& g = mini();
     std::vector<app::PathKey> keys(3);
