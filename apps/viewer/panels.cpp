@@ -6,12 +6,14 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 
 #include "core/app/search.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/files.hpp"
 #include "core/io/formats.hpp"
+#include "core/plot/colour_map.hpp"
 #include "core/scale/semantic.hpp"
 #include "viewer_impl.hpp"
 
@@ -20,6 +22,10 @@ namespace {
 
 constexpr float kPanelWidth = 330;
 constexpr size_t kCompletions = 8;
+constexpr float kRowsHeight = 160;  // the neighbours list, pixels
+constexpr float kMarkRadius = 5;
+constexpr float kLegendHeight = 14;  // the colour bar, pixels    // the measure tool's end points, pixels
+const ImU32 kMeasureColour = IM_COL32(230, 20, 120, 255);
 const ImVec4 kErrorColour{0.75f, 0.1f, 0.1f, 1};
 const ImVec4 kGeneratedColour{0.85f, 0.55f, 0.05f, 1};  // amber: not measured
 
@@ -39,15 +45,21 @@ void Viewer::draw_panels() {
         ImGui::SetNextWindowPos({8, top + 8}, ImGuiCond_FirstUseEver);
         ImGui::SetNextWindowSize({kPanelWidth, 0}, ImGuiCond_FirstUseEver);
         ImGui::SetNextWindowCollapsed(scripted_, ImGuiCond_FirstUseEver);  // scripts click into the picture
+        if (expand_panels_) ImGui::SetNextWindowCollapsed(false, ImGuiCond_Always), expand_panels_ = false;
         if (ImGui::Begin("ScaleTrotter")) {
             if (ImGui::CollapsingHeader("Journey", ImGuiTreeNodeFlags_DefaultOpen)) panel_journey();
             if (ImGui::CollapsingHeader("Focus", ImGuiTreeNodeFlags_DefaultOpen)) panel_focus();
+            if (ImGui::CollapsingHeader("Tools", ImGuiTreeNodeFlags_DefaultOpen)) panel_tools();
+            if (ImGui::CollapsingHeader("Track", extras_->overlay.track ? ImGuiTreeNodeFlags_DefaultOpen : 0)) panel_track();
+            if (ImGui::CollapsingHeader("Distance map", map_ ? ImGuiTreeNodeFlags_DefaultOpen : 0)) panel_map();
+            else if (map_hover_[0] >= 0) hover_map_cell(-1, -1);
             if (ImGui::CollapsingHeader("Parameters")) panel_parameters();
             if (ImGui::CollapsingHeader("Display")) panel_display();
         }
         ImGui::End();
     }
     if (loader_.busy()) draw_loading();
+    draw_tool_marks();
     draw_tooltip();
     draw_overlay();
     draw_blank();
@@ -325,6 +337,191 @@ void Viewer::panel_display() {
     ImGui::Checkbox("frame time", &show_overlay_);
 }
 
+// The mode of a click in the view, the measurement, the neighbours list.
+void Viewer::panel_tools() {
+    int mode = static_cast<int>(tool_);
+    ImGui::RadioButton("Navigate", &mode, static_cast<int>(Tool::Navigate));
+    ImGui::SameLine();
+    ImGui::RadioButton("Measure", &mode, static_cast<int>(Tool::Measure));
+    ImGui::SameLine();
+    ImGui::RadioButton("Neighbours", &mode, static_cast<int>(Tool::Neighbours));
+    tool_ = static_cast<Tool>(mode);
+    if (tool_ == Tool::Navigate) ImGui::TextDisabled("a click makes an element the focus");
+    if (tool_ == Tool::Measure) {
+        if (measurement_) {
+            ImGui::TextWrapped("%s", query::measurement_label(*genome_, *measurement_).c_str());
+            ImGui::TextDisabled("centre to centre; a click starts again");
+        } else {
+            ImGui::TextDisabled(measure_first_ ? "click a second element" : "click two elements");
+        }
+    }
+    if (tool_ == Tool::Neighbours || neighbour_count_ >= 0) {
+        float r = static_cast<float>(radius_nm_);
+        ImGui::SetNextItemWidth(-60);
+        if (ImGui::SliderFloat("radius", &r, 10, static_cast<float>(kMaxRadiusNm), "%.0f nm", ImGuiSliderFlags_Logarithmic)) radius_nm_ = r;
+        if (ImGui::IsItemDeactivatedAfterEdit()) find_neighbours();  // on release: a query per drag, not per frame
+        if (neighbour_count_ < 0) ImGui::TextDisabled("click an element: everything within the radius at its level lights up");
+    }
+    if (neighbour_count_ >= 0) {
+        ImGui::Text("%lld elements in %zu runs", static_cast<long long>(neighbour_count_), neighbour_rows_.size());
+        ImGui::SameLine();
+        if (ImGui::SmallButton("clear")) {
+            neighbour_pick_.reset();
+            clear_neighbours();
+        }
+        if (ImGui::BeginTable("##neighbours", 4, ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV,
+                              {0, kRowsHeight})) {
+            ImGui::TableSetupScrollFreeze(0, 1);
+            ImGui::TableSetupColumn("copy", ImGuiTableColumnFlags_WidthFixed);
+            ImGui::TableSetupColumn("range", ImGuiTableColumnFlags_WidthStretch, 3);
+            ImGui::TableSetupColumn("nm", ImGuiTableColumnFlags_WidthFixed);
+            ImGui::TableSetupColumn("genes", ImGuiTableColumnFlags_WidthStretch, 1);
+            ImGui::TableHeadersRow();
+            for (size_t i = 0; i < neighbour_rows_.size(); ++i) {
+                const auto& row = neighbour_rows_[i];
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                if (ImGui::Selectable(fmt::format("{}##n{}", row.copy, i).c_str(), false, ImGuiSelectableFlags_SpanAllColumns)) {
+                    nav_->focus_on(*genome_, row.focus, params_);  // fly to the run's nearest element
+                    dirty_ = true;
+                }
+                if (ImGui::IsItemHovered())
+                    ImGui::SetTooltip("%s (%s), %.0f nm\n%s\nclick: fly there", row.range.c_str(), row.copy.c_str(), row.distance_nm, row.genes.c_str());
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(row.range.c_str());
+                ImGui::TableNextColumn();
+                ImGui::Text("%.0f", row.distance_nm);
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(row.genes.c_str());
+            }
+            ImGui::EndTable();
+        }
+    }
+}
+
+// The track shown, its colour bar (the overlay's sampled map as
+// rectangles, the values at its ends), the colour map and the clip
+// percentiles; a path field opens another track.
+void Viewer::panel_track() {
+    frame::Overlay& o = extras_->overlay;
+    if (!o.track) ImGui::TextDisabled("no track (--track FILE, or open one below)");
+    else if (frame_.track) ImGui::TextWrapped("%s (%s): %zu of %zu elements covered", frame_.track->name.c_str(),
+                                              std::string(level_name(frame_.track->level)).c_str(), frame_.track->covered, frame_.track->elements);
+    else ImGui::TextWrapped("%s: not shown at this level", o.track->name.c_str());
+    if (o.track && !o.map.empty() && !(frame_.track && frame_.track->colours)) {
+        const float w = ImGui::GetContentRegionAvail().x;
+        const ImVec2 p = ImGui::GetCursorScreenPos();
+        ImDrawList* dl = ImGui::GetWindowDrawList();
+        const float step = w / static_cast<float>(o.map.size());
+        for (size_t k = 0; k < o.map.size(); ++k) {
+            const float x0 = p.x + step * static_cast<float>(k);
+            dl->AddRectFilled({x0, p.y}, {x0 + step + 0.5f, p.y + kLegendHeight}, rgb(o.map[k]));
+        }
+        dl->AddRect(p, {p.x + w, p.y + kLegendHeight}, ImGui::GetColorU32(ImGuiCol_Border));
+        ImGui::Dummy({w, kLegendHeight});
+        if (frame_.track) {
+            ImGui::Text("%.3g", frame_.track->lo);
+            const std::string hi = fmt::format("{:.3g} {}", frame_.track->hi, frame_.track->unit);
+            ImGui::SameLine(std::max(0.f, w - ImGui::CalcTextSize(hi.c_str()).x));
+            ImGui::TextUnformatted(hi.c_str());
+        }
+    } else if (frame_.track && frame_.track->colours) {
+        ImGui::TextDisabled("a colour track: drawn in its own colours");
+    }
+    ImGui::SetNextItemWidth(150);
+    if (ImGui::BeginCombo("colour map", o.colour_map.c_str())) {
+        for (const auto& name : plot::colour_map_names())
+            if (ImGui::Selectable(name.c_str(), name == o.colour_map)) set_colour_map(name);
+        ImGui::EndCombo();
+    }
+    if (!o.scale.absolute) {
+        float lo = static_cast<float>(o.scale.lo), hi = static_cast<float>(o.scale.hi);
+        ImGui::SetNextItemWidth(150);
+        if (ImGui::DragFloatRange2("clip percentiles", &lo, &hi, 0.2f, 0, 100, "%.1f", "%.1f", ImGuiSliderFlags_AlwaysClamp) && lo < hi)
+            set_track_range(lo, hi);
+    } else {
+        ImGui::TextDisabled("values %.3g to %.3g (--track-values)", o.scale.lo, o.scale.hi);
+    }
+    ImGui::SetNextItemWidth(-60);
+    const bool enter = ImGui::InputTextWithHint("##track", "a BED, bedGraph or bigWig file, or cpg", &track_path_,
+                                                ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SameLine();
+    if ((ImGui::Button("Open##track") || enter) && !track_path_.empty()) open_track(track_path_);
+}
+
+// The distance map of the focus copy as coloured cells (near: bright);
+// the cursor on a cell lights up both bins in the view, the row a click in
+// the view marked is outlined.
+void Viewer::panel_map() {
+    update_map();
+    if (!map_) return;
+    const query::CopyMap& m = *map_;
+    ImGui::TextWrapped("%s, %s bins, up to %.0f nm", app::copy_label(*genome_, m.region.chromosome).c_str(),
+                       app::distance_label(m.resolution_bp).c_str(), map_max_nm_);
+    const float side = ImGui::GetContentRegionAvail().x, cell = side / static_cast<float>(m.n);
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const plot::ColourMap& cmap = plot::colour_map(plot::kDefaultColourMap);
+    for (int i = 0; i < m.n; ++i)
+        for (int j = 0; j < m.n; ++j) {
+            const float d = m.distance_nm[static_cast<size_t>(i) * m.n + j];
+            ImU32 col = IM_COL32(200, 200, 200, 255);  // an empty bin
+            if (std::isfinite(d)) {
+                const plot::Rgb8 c = cmap.at(1.0 - (map_max_nm_ > 0 ? d / map_max_nm_ : 0));
+                col = IM_COL32(c.r, c.g, c.b, 255);
+            }
+            const ImVec2 a{p.x + cell * static_cast<float>(j), p.y + cell * static_cast<float>(i)};
+            dl->AddRectFilled(a, {a.x + cell + 0.5f, a.y + cell + 0.5f}, col);
+        }
+    if (map_row_ >= 0) {
+        const float y = p.y + cell * static_cast<float>(map_row_);
+        dl->AddRect({p.x, y}, {p.x + side, y + cell}, kMeasureColour, 0, 0, 2);
+    }
+    ImGui::InvisibleButton("##map", {side, side});
+    if (ImGui::IsItemHovered()) {
+        const ImVec2 q = ImGui::GetIO().MousePos;
+        const int i = std::clamp(static_cast<int>((q.y - p.y) / cell), 0, m.n - 1), j = std::clamp(static_cast<int>((q.x - p.x) / cell), 0, m.n - 1);
+        hover_map_cell(i, j);
+        const float d = m.distance_nm[static_cast<size_t>(i) * m.n + j];
+        const auto a = query::map_bin_highlight(*genome_, m, i), b = query::map_bin_highlight(*genome_, m, j);
+        ImGui::SetTooltip("%s\n%s\n%s", app::range_label(a.chromosome, {a.begin, a.end}).c_str(),
+                          app::range_label(b.chromosome, {b.begin, b.end}).c_str(),
+                          std::isfinite(d) ? fmt::format("{:.0f} nm", d).c_str() : "an empty bin");
+    } else if (map_hover_[0] >= 0 && !scripted_) {
+        hover_map_cell(-1, -1);
+    }
+}
+
+// The measurement as a line between its two points in the view (and the
+// first point while the second is awaited), the neighbours' centre.
+void Viewer::draw_tool_marks() {
+    if (!have_frame_) return;
+    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    auto at = [&](query::Point3 p) { return query::project(frame_.view, p, win_w_, win_h_); };
+    auto pos = [&](const query::PickedElement& e) {
+        const Vec3 p = genome_->level(e.level).pos[e.element];
+        return query::Point3{p.x, p.y, p.z};
+    };
+    if (measurement_) {
+        const auto a = at(measurement_->pa), b = at(measurement_->pb);
+        if (a && b) {
+            const ImVec2 pa{static_cast<float>(a->x), static_cast<float>(a->y)}, pb{static_cast<float>(b->x), static_cast<float>(b->y)};
+            dl->AddLine(pa, pb, kMeasureColour, 2.5f);
+            dl->AddCircleFilled(pa, kMarkRadius, kMeasureColour);
+            dl->AddCircleFilled(pb, kMarkRadius, kMeasureColour);
+            const std::string label = fmt::format("{:.0f} nm", measurement_->distance_nm);
+            const ImVec2 mid{(pa.x + pb.x) * 0.5f + 8, (pa.y + pb.y) * 0.5f - 8};
+            const ImVec2 sz = ImGui::CalcTextSize(label.c_str());
+            dl->AddRectFilled({mid.x - 3, mid.y - 2}, {mid.x + sz.x + 3, mid.y + sz.y + 2}, IM_COL32(255, 255, 255, 220), 3);
+            dl->AddText(mid, kMeasureColour, label.c_str());
+        }
+    } else if (measure_first_ && tool_ == Tool::Measure) {
+        if (const auto a = at(pos(*measure_first_))) dl->AddCircleFilled({static_cast<float>(a->x), static_cast<float>(a->y)}, kMarkRadius, kMeasureColour);
+    }
+    if (neighbour_centre_)
+        if (const auto c = at(*neighbour_centre_)) dl->AddCircle({static_cast<float>(c->x), static_cast<float>(c->y)}, kMarkRadius + 2, kMeasureColour, 0, 2.5f);
+}
+
 void Viewer::draw_tooltip() {
     if (hover_.title.empty() || ImGui::GetIO().WantCaptureMouse || (input_ && input_->dragging())) return;
     ImGui::BeginTooltip();
@@ -379,6 +576,15 @@ void Viewer::draw_help() {
         ImGui::TextWrapped("The levels (Table 1 of the ScaleTrotter paper): 0 nucleus, 1 chromosome, 2 chromosome with detail, 3 fibers, "
                            "4 nucleosomes, 5 nucleotides, 6 nucleotides with detail, 7 atoms. Between two levels the finer one "
                            "appears inside the coarser (visual scale embedding) or the colours change.");
+        ImGui::Separator();
+        ImGui::TextWrapped("Tools panel: Navigate (a click makes an element the focus), Measure (click two elements: the distance "
+                           "between their centres in nm, drawn as a line, and their genomic separation when on one chromosome copy), "
+                           "Neighbours (click one element: everything within the radius at its level lights up and is listed; "
+                           "a row of the list flies there).");
+        ImGui::TextWrapped("Distance map panel: the distances between bins of the focus chromosome copy (near: bright); the "
+                           "cursor on a cell lights up both bins in the view, a click in the view outlines the row of its bin.");
+        ImGui::TextWrapped("Track panel: the track shown (--track, or a file opened there) with its colour bar; choose the colour "
+                           "map and the percentiles of each level's values at its ends.");
     }
     ImGui::End();
 }

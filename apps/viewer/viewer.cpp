@@ -27,6 +27,8 @@
 #include "core/frame/caption.hpp"
 #include "core/frame/pick.hpp"
 #include "core/synth/fill.hpp"
+#include "core/plot/colour_map.hpp"
+#include "core/track/track_files.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/files.hpp"
 #include "core/io/png.hpp"
@@ -188,6 +190,15 @@ void Viewer::frame_loop() {
                     set_error(e.what());
                     extras_->overlay.highlights.clear();
                 }
+                user_highlights_ = extras_->overlay.highlights;
+                for (auto& ix : indices_) ix.reset();
+                measure_first_.reset();
+                measurement_.reset();
+                neighbour_pick_.reset();
+                map_.reset();
+                map_chromosome_ = 0xFFFFFFFFu;
+                map_row_ = map_hover_[0] = map_hover_[1] = -1;
+                clear_neighbours();
                 plan::Focus focus;
                 try {
                     focus = plan::resolve_focus(*genome_, first && !opt_.view.focus.empty() ? plan::parse_focus(opt_.view.focus) : plan::FocusSpec{},
@@ -395,6 +406,11 @@ void Viewer::handle(const app::AppAction& a) {
     switch (a.kind) {
         case app::AppAction::Kind::Click: {
             const auto hit = pick_at(a.x, a.y);
+            mark_map_row(hit);
+            if (tool_ != Tool::Navigate) {
+                tool_click(hit);
+                break;
+            }
             try {
                 if (nav_->click(*genome_, hit, params_)) {
                     const auto spec = nav_->focus_spec(*genome_);
@@ -484,6 +500,143 @@ void Viewer::do_search(const std::string& text) {
     }
 }
 
+void Viewer::tool_click(const frame::PickResult& hit) {
+    const auto e = query::picked_element(hit);
+    if (!e) {
+        status_ = "nothing there to pick";
+        return;
+    }
+    if (tool_ == Tool::Measure) {
+        if (!measure_first_ || measurement_) {
+            measure_first_ = e;
+            measurement_.reset();
+            status_ = "measure: click a second element";
+        } else {
+            measurement_ = query::measure(*genome_, *measure_first_, *e);
+            status_ = "measured " + query::measurement_label(*genome_, *measurement_);
+            spdlog::info("view: {}", status_);
+        }
+        return;
+    }
+    neighbour_pick_ = e;
+    find_neighbours();
+}
+
+void Viewer::clear_neighbours() {
+    neighbour_rows_.clear();
+    neighbour_count_ = -1;
+    neighbour_centre_.reset();
+    neighbour_highlights_.clear();
+    refresh_highlights();
+}
+
+void Viewer::refresh_highlights() {
+    auto& h = extras_->overlay.highlights;
+    h = user_highlights_;
+    h.insert(h.end(), neighbour_highlights_.begin(), neighbour_highlights_.end());
+    if (map_ && map_hover_[0] >= 0) {
+        h.push_back(query::map_bin_highlight(*genome_, *map_, map_hover_[0]));
+        if (map_hover_[1] != map_hover_[0]) h.push_back(query::map_bin_highlight(*genome_, *map_, map_hover_[1]));
+    }
+    dirty_ = true;
+}
+
+// The map of the focus chromosome copy at about kMapBins bins, made again
+// when the focus moves to another copy.
+void Viewer::update_map() {
+    const uint32_t c = nav_->focus().chromosome;
+    if (map_chromosome_ == c) return;
+    map_chromosome_ = c;
+    map_.reset();
+    map_row_ = map_hover_[0] = map_hover_[1] = -1;
+    const auto& ch = genome_->chromosomes[c];
+    try {
+        map_ = query::distance_map(*genome_, query::Region{c, 0, ch.length}, query::coarse_resolution(ch.length, kMapBins));
+        map_max_nm_ = 0;
+        for (float d : map_->distance_nm)
+            if (std::isfinite(d)) map_max_nm_ = std::max(map_max_nm_, d);
+    } catch (const std::exception& e) {
+        set_error(fmt::format("distance map: {}", e.what()));
+    }
+    refresh_highlights();
+}
+
+void Viewer::hover_map_cell(int i, int j) {
+    if (map_ && (i >= map_->n || j >= map_->n)) i = j = -1;
+    if (i == map_hover_[0] && j == map_hover_[1]) return;
+    map_hover_[0] = i;
+    map_hover_[1] = j;
+    refresh_highlights();
+    last_input_ = Clock::now();
+}
+
+// A click in the view on an element of the map's copy marks the row of its bin.
+void Viewer::mark_map_row(const frame::PickResult& hit) {
+    if (!map_ || !hit.hit() || hit.chromosome != map_->region.chromosome) return;
+    const Range r = genomic_range(*genome_, hit.level, hit.element);
+    map_row_ = query::map_bin_of(*map_, r.begin + (r.end - r.begin) / 2);
+}
+
+// The elements within the radius of the picked element, at its level, lit
+// up through the overlay's highlights and listed in the Tools panel.
+void Viewer::find_neighbours() {
+    if (!neighbour_pick_ || !genome_) return;
+    const LevelId l = neighbour_pick_->level;
+    try {
+        auto& index = indices_[static_cast<int>(l)];
+        if (!index) index = std::make_unique<query::SpatialIndex>(query::SpatialIndex::of_level(*genome_, l));
+        query::NeighbourOptions o;
+        o.radius_nm = radius_nm_;
+        const query::RegionSet r = query::element_region(*genome_, *neighbour_pick_);
+        const query::Neighbours n =
+            query::neighbours(*genome_, *index, l, r, o, genes_->fits(genome_->assembly) ? genes_ : nullptr);
+        neighbour_rows_ = query::neighbour_rows(*genome_, n);
+        neighbour_count_ = 0;
+        for (const auto& c : n.copies) neighbour_count_ += static_cast<int64_t>(c.elements);
+        const Vec3 p = genome_->level(l).pos[neighbour_pick_->element];
+        neighbour_centre_ = query::Point3{p.x, p.y, p.z};
+        neighbour_highlights_ = query::neighbour_highlights(*genome_, n);
+        refresh_highlights();
+        status_ = fmt::format("{} {} within {:.0f} nm of {} in {} runs", neighbour_count_, level_name(l), radius_nm_, r.text,
+                              neighbour_rows_.size());
+        spdlog::info("view: {}", status_);
+    } catch (const std::exception& e) {
+        set_error(fmt::format("neighbours: {}", e.what()));
+    }
+    dirty_ = true;
+    last_input_ = Clock::now();
+}
+
+void Viewer::open_track(const std::string& path) {
+    try {
+        auto t = std::make_unique<track::Track>(track::load_track(path));
+        spdlog::info("view: track {} from {}: {} intervals", t->name, path, t->interval_count());
+        status_ = fmt::format("track {} ({} intervals)", t->name, t->interval_count());
+        extras_->track = std::move(t);
+        extras_->overlay.track = extras_->track.get();
+        if (extras_->overlay.map.empty()) cli::set_colour_map(extras_->overlay, extras_->overlay.colour_map.empty() ? std::string(plot::kDefaultColourMap)
+                                                                                                                  : extras_->overlay.colour_map);
+        error_.clear();
+    } catch (const std::exception& e) {
+        set_error(fmt::format("track {}: {}", path, e.what()));
+    }
+    dirty_ = true;
+}
+
+void Viewer::set_colour_map(const std::string& name) {
+    try {
+        cli::set_colour_map(extras_->overlay, name);
+    } catch (const std::exception& e) {
+        set_error(e.what());
+    }
+    dirty_ = true;
+}
+
+void Viewer::set_track_range(double lo, double hi) {
+    extras_->overlay.scale = {false, lo, hi};
+    dirty_ = true;
+}
+
 app::ViewState Viewer::view_state() const {
     app::ViewState v;
     if (nav_ && genome_) {
@@ -501,6 +654,11 @@ app::ViewState Viewer::view_state() const {
     v.generated = frame_.generated;
     v.blank = blank_;
     v.instances = frame_.instances();
+    v.measured_nm = measurement_ ? measurement_->distance_nm : -1;
+    v.neighbours = neighbour_count_;
+    v.map_row = map_row_;
+    v.highlights = extras_ ? extras_->overlay.highlights.size() : 0;
+    if (frame_.track) v.track = frame_.track->name, v.colour_map = frame_.track->colour_map;
     return v;
 }
 
@@ -610,6 +768,19 @@ void Viewer::step_script() {
                     spdlog::info("script line {}: expect {} holds", s.line, s.text);
                 break;
             }
+            case Op::Tool:
+                tool_ = s.text == "measure" ? Tool::Measure : s.text == "neighbours" ? Tool::Neighbours : Tool::Navigate;
+                break;
+            case Op::Radius:
+                radius_nm_ = s.x;
+                find_neighbours();
+                break;
+            case Op::Track: open_track(s.text); return;
+            case Op::ColourMap: set_colour_map(s.text); return;
+            case Op::TrackRange: set_track_range(s.x, s.x1); return;
+            case Op::Map: update_map(); break;
+            case Op::ShowPanels: expand_panels_ = true; break;
+            case Op::MapHover: hover_map_cell(static_cast<int>(s.x), static_cast<int>(s.y)); return;
             case Op::Quit: quit_ = true; return;
         }
     }

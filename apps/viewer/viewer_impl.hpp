@@ -2,6 +2,7 @@
 // (viewer.cpp), the ImGui panels (panels.cpp). Internal to apps/viewer.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <deque>
 #include <memory>
@@ -17,6 +18,7 @@
 #include "core/app/navigator.hpp"
 #include "core/app/script.hpp"
 #include "core/frame/build_frame.hpp"
+#include "core/query/picks.hpp"
 #include "loader.hpp"
 #include "render/gl_context.hpp"
 #include "render/renderer.hpp"
@@ -38,6 +40,12 @@ inline constexpr double kMotionDivisors[] = {1, 1.5, 2, 3, 4, 6};
 inline constexpr double kMotionBudgetMs = 55;  // 15 frames per second with the panels and the swap
 inline constexpr double kMotionAtomLodPx = 3;  // motion frames: nucleosomes whose atoms are under 3 px drawn as nucleotides
 inline constexpr double kScriptIdleTimeout_s = 300;  // a wait-idle that never ends fails the script
+inline constexpr double kDefaultRadiusNm = 300;       // the neighbours tool's radius at start
+inline constexpr double kMaxRadiusNm = 3000;          // its slider's end
+inline constexpr int kMapBins = 64;                   // the distance map's bins along a chromosome copy (about)
+
+// What a click in the view does (the Tools panel).
+enum class Tool { Navigate, Measure, Neighbours };
 
 class Viewer {
 public:
@@ -70,6 +78,19 @@ private:
     app::ViewState view_state() const;
     void set_error(const std::string& e);
     void do_search(const std::string& text);
+    // The tools (viewer.cpp): a click in Measure or Neighbours mode.
+    void tool_click(const frame::PickResult& hit);
+    void find_neighbours();
+    void clear_neighbours();
+    // The Track panel (viewer.cpp): a new track, its colour map, its clip percentiles.
+    void open_track(const std::string& path);
+    void set_colour_map(const std::string& name);
+    void set_track_range(double lo, double hi);
+    // The distance-map panel (viewer.cpp): the map of the focus copy, a hovered cell, a marked row.
+    void update_map();
+    void hover_map_cell(int i, int j);
+    void mark_map_row(const frame::PickResult& hit);
+    void refresh_highlights();  // --highlight, the neighbours, the hovered map cell: into the overlay
     // panels.cpp
     void draw_panels();
     void panel_journey();
@@ -83,6 +104,10 @@ private:
     void draw_loading();
     void draw_help();
     void draw_ideogram();
+    void panel_tools();
+    void draw_tool_marks();
+    void panel_track();
+    void panel_map();
 
     ViewerOptions opt_;
     GLFWwindow* win_ = nullptr;
@@ -128,6 +153,27 @@ private:
     std::vector<app::PathKey> keyframes_;
     bool show_help_ = false, show_overlay_ = true, show_panels_ = true;
     bool slider_active_ = false;
+    bool expand_panels_ = false;  // the script's show-panels: open the panel window once
+
+    // Tools
+    Tool tool_ = Tool::Navigate;
+    std::optional<query::PickedElement> measure_first_;   // the first click, waiting for the second
+    std::optional<query::Measurement> measurement_;
+    double radius_nm_ = kDefaultRadiusNm;
+    std::optional<query::PickedElement> neighbour_pick_;
+    std::optional<query::Point3> neighbour_centre_;
+    std::vector<query::NeighbourRow> neighbour_rows_;
+    int64_t neighbour_count_ = -1;  // elements found, -1: none asked for
+    std::array<std::unique_ptr<query::SpatialIndex>, kLevelCount> indices_;  // per level, built on first use
+    std::vector<frame::HighlightRegion> user_highlights_;  // --highlight: kept under the tool's
+    std::vector<frame::HighlightRegion> neighbour_highlights_;
+    std::optional<query::CopyMap> map_;  // of the focus copy, when the panel has been opened
+    uint32_t map_chromosome_ = 0xFFFFFFFFu;
+    float map_max_nm_ = 0;
+    int map_hover_[2] = {-1, -1};
+    int map_row_ = -1;
+
+    std::string track_path_;  // the Track panel's path field
 
     // Script replay
     std::vector<app::ScriptStep> script_;

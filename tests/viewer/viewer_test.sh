@@ -13,7 +13,7 @@ trap 'kill $ST_XVFB_PID 2>/dev/null; rm -rf "$tmp"' EXIT
 pass=0; fail=0
 replay() {  # name script genome-options...
   local name=$1 script=$2; shift 2
-  sed -e "s|@BAD@|$here/../data/malformed/wrong_count.gss|" -e "s|@OUT@|$out|" "$here/$script" >"$tmp/$script"
+  sed -e "s|@BAD@|$here/../data/malformed/wrong_count.gss|" -e "s|@DATA@|$here/../data|" -e "s|@OUT@|$out|" "$here/$script" >"$tmp/$script"
   if "$bin" view "$@" --size 1280x720 --script "$tmp/$script" >"$tmp/$name.log" 2>&1; then
     pass=$((pass+1))
   else
@@ -25,6 +25,10 @@ replay click_chromosome click_chromosome.txt --preset coarse
 replay search_tp53 search_tp53.txt --preset coarse
 replay bad_file bad_file.txt --preset coarse
 replay screenshot screenshot.txt --preset coarse
+replay measure measure.txt --preset mini
+replay neighbours neighbours.txt --preset mini
+replay track track.txt --preset mini --track cpg
+replay distance_map distance_map.txt --preset mini
 cell=$here/../../data/structures/gm12878_cell1_chr1-9.3dg
 replay own_structure own_structure.txt "$cell"
 replay no_generate no_generate.txt "$cell" --no-generate
