@@ -381,8 +381,8 @@ std::string fmt_region(const std::string& name, uint16_t copy, uint32_t bp) {
     return name + "#" + std::to_string(copy) + ":" + std::to_string(bp);
 }
 
-void check_neighbours_against_brute_force(const Genome& g, int centres, double radius, uint64_t seed) {
-    const LevelId l = LevelId::Nucleosome;
+void check_neighbours_against_brute_force(const Genome& g, int centres, double radius, uint64_t seed,
+                                         LevelId l = LevelId::Nucleosome) {
     const SpatialIndex index = SpatialIndex::of_level(g, l);
     const Level& lv = g.level(l);
     Rng rng(seed);
@@ -478,8 +478,12 @@ TEST(QueryNeighbours, RangesAgreeWithBruteForceOnTheMiniGenome) {
 }
 
 TEST(QueryNeighbours, AgreeWithBruteForceOnTheBuiltInGenome) {
-    // The whole built-in genome at the nucleosome level (30 million): fewer centres.
+    // The whole built-in genome: 1,000 random centres at the fiber level
+    // (1.5 million fibers; a 300 nm ball holds a few of them, so the radius
+    // is 1,000 nm there), and 25 at the nucleosome level (30 million, where
+    // each brute-force pass scans them all).
     const Genome g = synth::generate(synth::GeneratorOptions{});
+    check_neighbours_against_brute_force(g, 1000, 1000, 13, LevelId::Fiber);
     check_neighbours_against_brute_force(g, 25, 300, 12);
 }
 
