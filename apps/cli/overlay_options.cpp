@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/app/search.hpp"
+#include "core/frame/colours.hpp"
 #include "core/io/compressed_file.hpp"
 #include "core/io/text.hpp"
 #include "core/plot/colour_map.hpp"
@@ -104,20 +105,10 @@ std::unique_ptr<ViewExtras> load_extras(const ViewOpts& v) {
     o.track = e->track.get();
     if (v.track_values.size() == 2) o.scale = {true, v.track_values[0], v.track_values[1]};
     else if (v.track_range.size() == 2) o.scale = {false, v.track_range[0], v.track_range[1]};
-    set_colour_map(o, v.colour_map);
+    frame::set_colour_map(o, v.colour_map);
     spdlog::info("track {}: {} intervals on {} chromosomes ({})", e->track->name, e->track->interval_count(), e->track->chroms.size(),
                  e->track->kind == track::TrackKind::Colours ? "colours" : "values");
     return e;
-}
-
-void set_colour_map(frame::Overlay& o, const std::string& name) {
-    const plot::ColourMap& map = plot::colour_map(name);
-    o.colour_map = name;
-    o.map.clear();
-    for (uint32_t k = 0; k < frame::kTrackBins; ++k) {
-        const plot::Rgb8 c = map.at(static_cast<double>(k) / (frame::kTrackBins - 1));
-        o.map.push_back({c.r / 255.f, c.g / 255.f, c.b / 255.f});
-    }
 }
 
 void resolve_highlights(const Genome& g, const ViewOpts& v, ViewExtras& e) {

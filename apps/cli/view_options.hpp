@@ -59,9 +59,6 @@ plan::Focus focus_for(const Genome& g, const ViewOpts& v);
 // Loads --track and --genes (io::InputError for a bad file: exit 1); the
 // highlights are resolved later, on the genome (resolve_highlights).
 std::unique_ptr<ViewExtras> load_extras(const ViewOpts& v);
-// The overlay's colour map by name (plot::colour_map_names()), sampled at
-// frame::kTrackBins steps; throws std::invalid_argument for an unknown name.
-void set_colour_map(frame::Overlay& o, const std::string& name);
 // --highlight on a genome, through the search box's parser and the gene
 // table; throws std::runtime_error naming the option.
 void resolve_highlights(const Genome& g, const ViewOpts& v, ViewExtras& e);

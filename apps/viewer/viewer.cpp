@@ -35,6 +35,7 @@
 #include "core/scale/semantic.hpp"
 #include "scene.hpp"
 #include "viewer_impl.hpp"
+#include "core/frame/colours.hpp"
 
 namespace st::viewer {
 namespace {
@@ -614,7 +615,7 @@ void Viewer::open_track(const std::string& path) {
         status_ = fmt::format("track {} ({} intervals)", t->name, t->interval_count());
         extras_->track = std::move(t);
         extras_->overlay.track = extras_->track.get();
-        if (extras_->overlay.map.empty()) cli::set_colour_map(extras_->overlay, extras_->overlay.colour_map.empty() ? std::string(plot::kDefaultColourMap)
+        if (extras_->overlay.map.empty()) frame::set_colour_map(extras_->overlay, extras_->overlay.colour_map.empty() ? std::string(plot::kDefaultColourMap)
                                                                                                                   : extras_->overlay.colour_map);
         error_.clear();
     } catch (const std::exception& e) {
@@ -625,7 +626,7 @@ void Viewer::open_track(const std::string& path) {
 
 void Viewer::set_colour_map(const std::string& name) {
     try {
-        cli::set_colour_map(extras_->overlay, name);
+        frame::set_colour_map(extras_->overlay, name);
     } catch (const std::exception& e) {
         set_error(e.what());
     }

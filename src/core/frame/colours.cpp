@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "core/frame/cache.hpp"
+#include "core/plot/colour_map.hpp"
 
 namespace st::frame {
 
@@ -159,6 +160,16 @@ Theme make_theme(const Genome& g) {
                    {0.78f, 0.64f, 0.68f}}};  // H2B
     t.outline = {0.25f, 0.22f, 0.30f};
     return t;
+}
+
+void set_colour_map(Overlay& o, const std::string& name) {
+    const plot::ColourMap& map = plot::colour_map(name);
+    o.colour_map = name;
+    o.map.clear();
+    for (uint32_t k = 0; k < kTrackBins; ++k) {
+        const plot::Rgb8 c = map.at(static_cast<double>(k) / (kTrackBins - 1));
+        o.map.push_back({c.r / 255.f, c.g / 255.f, c.b / 255.f});
+    }
 }
 
 }  // namespace st::frame

@@ -46,4 +46,8 @@ uint32_t palette_index(const Genome& g, LevelId l, uint32_t i, bool by_loci);
 // Index into Theme::elements for an atomic number (C, N, O, P, S, other).
 uint8_t element_colour_index(uint8_t atomic_number);
 
+// The overlay's colour map by name (plot::colour_map_names()), sampled at
+// kTrackBins steps into o.map; throws std::invalid_argument for an unknown name.
+void set_colour_map(Overlay& o, const std::string& name);
+
 }  // namespace st::frame
