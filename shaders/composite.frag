@@ -7,6 +7,7 @@ uniform sampler2D u_normal;
 uniform sampler2D u_ao;
 uniform usampler2D u_ids;
 uniform usampler2D u_mask_ids;   // ids of the mask layer
+uniform ivec4 u_mask_rect;       // pixels [xy, zw) where the mask layer drew this frame
 uniform bool u_use_ao;
 uniform bool u_masked;
 uniform float u_mask_strength;   // 1: hidden where the mask fails; less: that transparent
@@ -36,7 +37,8 @@ void main() {
     float coverage = 1.0;
     if (u_masked) {
         uvec2 ids = texelFetch(u_ids, px, 0).xy;
-        uvec2 below = texelFetch(u_mask_ids, px, 0).xy;
+        bool in_mask = all(greaterThanEqual(px, u_mask_rect.xy)) && all(lessThan(px, u_mask_rect.zw));
+        uvec2 below = in_mask ? texelFetch(u_mask_ids, px, 0).xy : uvec2(0xFFFFFFFFu);
         if (below.x != ids.y) {
             if (u_mask_strength >= 1.0) discard;
             coverage = 1.0 - u_mask_strength;

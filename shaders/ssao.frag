@@ -10,7 +10,10 @@ uniform mat4 u_proj;
 uniform vec2 u_tan_half;  // tan(fov/2) * aspect, tan(fov/2)
 uniform float u_radius;   // nm
 uniform int u_samples;
+uniform vec4 u_valid;     // uv rectangle (min xy, max xy) this frame drew: outside it, nothing
 out float o_ao;
+
+bool outside(vec2 uv) { return any(lessThan(uv, u_valid.xy)) || any(greaterThan(uv, u_valid.zw)); }
 
 vec3 view_pos(vec2 uv, float depth) { return vec3((uv * 2.0 - 1.0) * u_tan_half * depth, -depth); }
 // Linear depth (nm) from the depth buffer; 0 where nothing was drawn.
@@ -23,7 +26,7 @@ float linear_depth(vec2 uv) {
 float hash(vec2 p) { return fract(sin(dot(p, vec2(12.9898, 78.233))) * 43758.5453); }
 
 void main() {
-    float depth = linear_depth(v_uv);
+    float depth = outside(v_uv) ? 0.0 : linear_depth(v_uv);
     if (depth <= 0.0) { o_ao = 1.0; return; }
     vec3 p = view_pos(v_uv, depth);
     vec3 n = normalize(texture(u_normal, v_uv).xyz * 2.0 - 1.0);
@@ -42,7 +45,7 @@ void main() {
         vec3 q = p + (t * dir.x + bt * dir.y + n * dir.z) * u_radius * scale;
         // Projection of q without the matrix (cheaper per sample on a CPU rasteriser).
         vec2 uv = q.xy / (-q.z * u_tan_half) * 0.5 + 0.5;
-        if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) continue;
+        if (outside(uv)) continue;
         float d = linear_depth(uv);
         if (d <= 0.0) continue;
         float range = smoothstep(0.0, 1.0, u_radius / abs(-q.z - d + 1e-6));

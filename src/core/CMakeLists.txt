@@ -149,6 +149,7 @@ add_library(st_frame STATIC
   frame/caption.cpp
   frame/colours.cpp
   frame/culler.cpp
+  frame/occlusion.cpp
   frame/frame_json.cpp
   frame/pick.cpp)
 target_include_directories(st_frame PUBLIC ${PROJECT_SOURCE_DIR}/src)

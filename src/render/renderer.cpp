@@ -3,6 +3,7 @@
 // shared data (GpuCache) and the render targets of its viewport.
 #include "render/renderer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <epoxy/gl.h>
 #include <fmt/format.h>
@@ -20,6 +21,22 @@ namespace st::render {
 namespace {
 
 constexpr int kMaxViewport = 16384;
+// Around a layer's screen rectangle: what is cleared (the composite's
+// outline reads one pixel beyond what it shades) and what is composited
+// (the outline lies one pixel outside the shape).
+constexpr int kClearMarginPx = 2;
+constexpr int kCompositeMarginPx = 1;
+
+// The layer's screen rectangle grown by `margin`, in GL's window coordinates.
+GlRect layer_rect(const frame::Layer& l, int margin, int w, int h) {
+    if (!l.screen) return {0, 0, w, h};
+    const frame::PixelRect& r = *l.screen;
+    if (r.empty()) return {};
+    const int x0 = std::max(0, r.x0 - margin), x1 = std::min(w, r.x1 + margin);
+    const int y0 = std::max(0, h - r.y1 - margin), y1 = std::min(h, h - r.y0 + margin);
+    return {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
+}
+void scissor(GlRect r) { glScissor(r.x, r.y, r.w, r.h); }
 
 void check_viewport(frame::Viewport v) {
     if (v.width < 1 || v.height < 1 || v.width > kMaxViewport || v.height > kMaxViewport)
@@ -38,6 +55,7 @@ struct Renderer::Impl {
     ScreenTriangle screen;
     GpuCache gpu;
     size_t last_layers = 0;
+    std::vector<GlRect> drawn;  // per layer of the last frame: where its G-buffer holds this frame's ids
     std::vector<uint8_t> row;  // scratch for flipping the read-back
     bool profile = false;
     std::chrono::steady_clock::time_point t0;
@@ -71,6 +89,9 @@ struct Renderer::Impl {
     void draw_layer(const frame::Frame& f, size_t li, FrameStats& stats) {
         const frame::Layer& l = f.layers[li];
         const LayerTarget& g = targets->layer(li);
+        const GlRect cleared = layer_rect(l, kClearMarginPx, targets->width(), targets->height());
+        drawn[li] = cleared;
+        scissor(cleared);
         clear_layer(g);
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
@@ -81,7 +102,7 @@ struct Renderer::Impl {
         glDisable(GL_DEPTH_TEST);
         screen.bind();
         if (l.ao.enabled) {
-            ssao.draw(f.view, l.ao, g, *targets);
+            ssao.draw(f.view, l.ao, g, *targets, cleared);
             mark(stats, kPassSsao);
         }
         glBindFramebuffer(GL_FRAMEBUFFER, targets->frame_fbo());
@@ -92,11 +113,14 @@ struct Renderer::Impl {
         if (see_through) glEnable(GL_BLEND);
         glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
         const LayerTarget* mask = nullptr;
+        GlRect mask_valid;
         if (l.masked_by >= 0) {
             if (static_cast<size_t>(l.masked_by) >= li) throw std::logic_error("a layer is masked by a later layer");
             mask = &targets->layer(static_cast<size_t>(l.masked_by));
+            mask_valid = drawn[static_cast<size_t>(l.masked_by)];
         }
-        composite.draw(l, f.theme, g, targets->ao_texture(l.ao.divisor), mask);
+        scissor(layer_rect(l, kCompositeMarginPx, targets->width(), targets->height()));
+        composite.draw(l, f.theme, g, targets->ao_texture(l.ao.divisor), mask, mask_valid);
         mark(stats, kPassComposite);
         glDisable(GL_BLEND);
         ++stats.layers;
@@ -117,6 +141,7 @@ void Renderer::resize(frame::Viewport v) {
     impl_->targets.reset();
     impl_->targets.emplace(v.width, v.height);
     impl_->last_layers = 0;
+    impl_->drawn.clear();
 }
 
 FrameStats Renderer::draw(const frame::Frame& f) {
@@ -129,8 +154,12 @@ FrameStats Renderer::draw(const frame::Frame& f) {
     glViewport(0, 0, width(), height());
     glBindFramebuffer(GL_FRAMEBUFFER, m.targets->frame_fbo());
     glClearColor(f.theme.background.r, f.theme.background.g, f.theme.background.b, 1);
+    glDisable(GL_SCISSOR_TEST);
     glClear(GL_COLOR_BUFFER_BIT);
+    m.drawn.assign(f.layers.size(), GlRect{});
+    glEnable(GL_SCISSOR_TEST);
     for (size_t li = 0; li < f.layers.size(); ++li) m.draw_layer(f, li, stats);
+    glDisable(GL_SCISSOR_TEST);
     m.last_layers = f.layers.size();
     m.gpu.end_frame();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -182,12 +211,18 @@ frame::PixelIds Renderer::pixel_ids(int x, int y) {
     Impl& m = *impl_;
     frame::PixelIds ids;
     if (x < 0 || y < 0 || x >= width() || y >= height()) return ids;
+    const int gy = height() - 1 - y;
     for (size_t li = 0; li < m.last_layers; ++li) {
+        const GlRect& r = m.drawn[li];
+        if (x < r.x || gy < r.y || x >= r.x + r.w || gy >= r.y + r.h) {
+            ids.push_back({frame::kNoId, frame::kNoId});  // the layer drew nothing there this frame
+            continue;
+        }
         glBindFramebuffer(GL_READ_FRAMEBUFFER, m.targets->layer(li).fbo);
         glReadBuffer(GL_COLOR_ATTACHMENT2);
         // GLES 3.0 guarantees RGBA_INTEGER / UNSIGNED_INT read-back of integer targets.
         GLuint px[4] = {frame::kNoId, frame::kNoId, 0, 0};
-        glReadPixels(x, height() - 1 - y, 1, 1, GL_RGBA_INTEGER, GL_UNSIGNED_INT, px);
+        glReadPixels(x, gy, 1, 1, GL_RGBA_INTEGER, GL_UNSIGNED_INT, px);
         ids.push_back({px[0], px[1]});
     }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);

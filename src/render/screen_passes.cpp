@@ -1,5 +1,7 @@
 #include "render/screen_passes.hpp"
 
+#include <algorithm>
+
 namespace st::render {
 namespace {
 
@@ -14,12 +16,22 @@ void bind(int unit, GLuint texture, GLint location) {
 SsaoPass::SsaoPass(GlApi api)
     : prog_(api, "screen.vert", "ssao.frag"), normal_(prog_.uniform("u_normal")), depth_(prog_.uniform("u_depth")),
       near_far_(prog_.uniform("u_near_far")), tan_half_(prog_.uniform("u_tan_half")), radius_(prog_.uniform("u_radius")),
-      samples_(prog_.uniform("u_samples")) {}
+      samples_(prog_.uniform("u_samples")), valid_(prog_.uniform("u_valid")) {}
 
-void SsaoPass::draw(const frame::View& v, const frame::Ao& ao, const LayerTarget& g, Targets& targets) {
+void SsaoPass::draw(const frame::View& v, const frame::Ao& ao, const LayerTarget& g, Targets& targets, GlRect valid) {
     glBindFramebuffer(GL_FRAMEBUFFER, targets.ao_fbo(ao.divisor));
-    glViewport(0, 0, targets.ao_width(ao.divisor), targets.ao_height(ao.divisor));
+    const int aw = targets.ao_width(ao.divisor), ah = targets.ao_height(ao.divisor);
+    glViewport(0, 0, aw, ah);
+    // The AO texels the composite's taps can reach from the valid pixels.
+    constexpr int kTapReach = 2;  // AO texels
+    const int x0 = std::max(0, valid.x / ao.divisor - kTapReach), y0 = std::max(0, valid.y / ao.divisor - kTapReach);
+    const int x1 = std::min(aw, (valid.x + valid.w) / ao.divisor + 1 + kTapReach);
+    const int y1 = std::min(ah, (valid.y + valid.h) / ao.divisor + 1 + kTapReach);
+    glScissor(x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0));
     prog_.use();
+    const float tw = static_cast<float>(targets.width()), th = static_cast<float>(targets.height());
+    glUniform4f(valid_, static_cast<float>(valid.x) / tw, static_cast<float>(valid.y) / th, static_cast<float>(valid.x + valid.w) / tw,
+                static_cast<float>(valid.y + valid.h) / th);
     bind(0, g.normal, normal_);
     bind(1, g.depth, depth_);
     glUniform2f(near_far_, static_cast<float>(v.near_nm), static_cast<float>(v.far_nm));
@@ -28,19 +40,21 @@ void SsaoPass::draw(const frame::View& v, const frame::Ao& ao, const LayerTarget
     glUniform1i(samples_, ao.samples);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glViewport(0, 0, targets.width(), targets.height());
+    glScissor(valid.x, valid.y, valid.w, valid.h);
     check_gl("SSAO pass");
 }
 
 CompositePass::CompositePass(GlApi api)
     : prog_(api, "screen.vert", "composite.frag"), albedo_(prog_.uniform("u_albedo")), normal_(prog_.uniform("u_normal")),
-      ao_(prog_.uniform("u_ao")), ids_(prog_.uniform("u_ids")), mask_ids_(prog_.uniform("u_mask_ids")),
+      ao_(prog_.uniform("u_ao")), ids_(prog_.uniform("u_ids")), mask_ids_(prog_.uniform("u_mask_ids")), mask_rect_(prog_.uniform("u_mask_rect")),
       use_ao_(prog_.uniform("u_use_ao")), masked_(prog_.uniform("u_masked")), mask_strength_(prog_.uniform("u_mask_strength")), flatten_(prog_.uniform("u_flatten")),
       opacity_(prog_.uniform("u_opacity")), ao_strength_(prog_.uniform("u_ao_strength")), outline_(prog_.uniform("u_outline")),
       outline_colour_(prog_.uniform("u_outline_colour")) {}
 
 void CompositePass::draw(const frame::Layer& l, const frame::Theme& t, const LayerTarget& g, GLuint ao_texture,
-                         const LayerTarget* mask) {
+                         const LayerTarget* mask, GlRect mask_valid) {
     prog_.use();
+    glUniform4i(mask_rect_, mask_valid.x, mask_valid.y, mask_valid.x + mask_valid.w, mask_valid.y + mask_valid.h);
     bind(0, g.albedo, albedo_);
     bind(1, g.normal, normal_);
     bind(2, ao_texture, ao_);

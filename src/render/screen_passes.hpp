@@ -11,25 +11,37 @@
 
 namespace st::render {
 
+// A rectangle of a render target in GL's window coordinates (rows from the
+// bottom): what a pass clears, shades or reads.
+struct GlRect {
+    int x = 0, y = 0, w = 0, h = 0;
+};
+
 class SsaoPass {
 public:
     explicit SsaoPass(GlApi api);
-    void draw(const frame::View& v, const frame::Ao& ao, const LayerTarget& g, Targets& targets);
+    // valid: the part of the layer's G-buffer that this frame cleared and
+    // drew (full resolution); the AO is made only around it, and samples
+    // outside it count as empty.
+    void draw(const frame::View& v, const frame::Ao& ao, const LayerTarget& g, Targets& targets, GlRect valid);
 
 private:
     Program prog_;
-    GLint normal_, depth_, near_far_, tan_half_, radius_, samples_;
+    GLint normal_, depth_, near_far_, tan_half_, radius_, samples_, valid_;
 };
 
 class CompositePass {
 public:
     explicit CompositePass(GlApi api);
-    // mask: the ids of the layer this one is masked by (null: none).
-    void draw(const frame::Layer& l, const frame::Theme& t, const LayerTarget& g, GLuint ao_texture, const LayerTarget* mask);
+    // mask: the ids of the layer this one is masked by (null: none), valid
+    // only inside mask_valid (elsewhere that layer drew nothing this frame).
+    void draw(const frame::Layer& l, const frame::Theme& t, const LayerTarget& g, GLuint ao_texture, const LayerTarget* mask,
+              GlRect mask_valid);
 
 private:
     Program prog_;
-    GLint albedo_, normal_, ao_, ids_, mask_ids_, use_ao_, masked_, mask_strength_, flatten_, opacity_, ao_strength_, outline_, outline_colour_;
+    GLint albedo_, normal_, ao_, ids_, mask_ids_, mask_rect_, use_ao_, masked_, mask_strength_, flatten_, opacity_, ao_strength_, outline_,
+        outline_colour_;
 };
 
 // The vertex array bound while the full-screen passes draw (screen.vert

@@ -1,5 +1,7 @@
 #include "render/sphere_pass.hpp"
 
+#include <algorithm>
+
 namespace st::render {
 namespace {
 
@@ -19,10 +21,14 @@ SpherePass::Shading::Shading(GlApi api, const char* fragment)
 
 SpherePass::SpherePass(GlApi api) : quads_(api, "sphere.frag"), sprites_(api, "sprite.frag"), api_(api) {
     glGenVertexArrays(1, &vao_);
+    glGenBuffers(1, &indices_);
     point_limit_px_ = point_sprite_limit(kMaxSpritePx, kMinSpritePx);
 }
 
-SpherePass::~SpherePass() { glDeleteVertexArrays(1, &vao_); }
+SpherePass::~SpherePass() {
+    glDeleteBuffers(1, &indices_);
+    glDeleteVertexArrays(1, &vao_);
+}
 
 uint64_t SpherePass::draw(const frame::View& v, const frame::Layer& l, const frame::Theme& t, GpuCache& gpu, int& draws) {
     uint64_t n = 0;
@@ -60,6 +66,26 @@ uint64_t SpherePass::draw(const frame::View& v, const frame::Layer& l, const fra
         glBindBuffer(GL_ARRAY_BUFFER, vbo);
         glEnableVertexAttribArray(0);
         glEnableVertexAttribArray(1);
+        const bool all_sprites = point_limit_px_ > 0 && d.run_largest_px.size() == d.runs.size() &&
+                                 std::all_of(d.run_largest_px.begin(), d.run_largest_px.end(), [&](float px) { return px <= point_limit_px_; });
+        if (d.occlusion_culled && all_sprites) {
+            // Only the spheres not hidden behind others: one draw of indexed
+            // points (gl_VertexID is the index, so ids and colours are the block's).
+            use(sprites_);
+            glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, stride, nullptr);
+            glVertexAttribIPointer(1, 2, GL_UNSIGNED_INT, stride, reinterpret_cast<const void*>(uintptr_t{16}));
+            glVertexAttribDivisor(0, 0);
+            glVertexAttribDivisor(1, 0);
+            glUniform1ui(sprites_.index, b.range.begin);
+            if (api_ == GlApi::Desktop33) glEnable(GL_PROGRAM_POINT_SIZE);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_);
+            glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(d.visible.size() * sizeof(uint32_t)), d.visible.data(),
+                         GL_STREAM_DRAW);
+            glDrawElements(GL_POINTS, static_cast<GLsizei>(d.visible.size()), GL_UNSIGNED_INT, nullptr);
+            n += d.visible.size();
+            ++draws;
+            continue;
+        }
         for (size_t k = 0; k < d.runs.size(); ++k) {
             const Range& run = d.runs[k];
             // Sprites where every sphere of the run fits one, quads elsewhere.

@@ -412,3 +412,41 @@ TEST(GlEs, Gles30DrawsTheSameFrames) {
     }
     gl().context.make_current();  // for the tests after this one in the same process
 }
+
+TEST(GlRender, ScissorAndOcclusionCullingChangeNothingDrawnOrPicked) {
+    // Each layer drawn only in its screen rectangle, and the spheres hidden
+    // behind others left out, give the same pixels and the same picks as the
+    // whole viewport and every sphere; a frame drawn after one that covered
+    // more of the screen reports no stale ids outside its rectangles.
+    scale::ScaleParams p;
+    const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
+    size_t culled = 0, bounded = 0;
+    for (double s : {0.0, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 7.0}) {
+        SCOPED_TRACE(s);
+        const frame::Frame f = frame::build_frame(human(), plan::build_plan(human(), s, 0, focus, p), p, gl().assets, {kW, kH}, gl().cache);
+        frame::Frame whole = f;
+        for (auto& l : whole.layers) {
+            if (l.screen && l.screen->area() < static_cast<long long>(kW) * kH) ++bounded;
+            l.screen.reset();
+            for (auto& d : l.spheres) culled += d.occlusion_culled ? 1 : 0, d.occlusion_culled = false, d.visible.clear();
+        }
+        renderer().draw(whole);
+        const render::Image expected = renderer().read_image();
+        std::vector<frame::PixelIds> expected_ids;
+        for (int y = 0; y < kH; y += 6)
+            for (int x = 0; x < kW; x += 6) expected_ids.push_back(renderer().pixel_ids(x, y));
+        renderer().draw(f);
+        const render::Image got = renderer().read_image();
+        EXPECT_TRUE(got.rgba == expected.rgba) << "the pixels differ";
+        size_t k = 0;
+        for (int y = 0; y < kH; y += 6)
+            for (int x = 0; x < kW; x += 6, ++k) {
+                const frame::PixelIds ids = renderer().pixel_ids(x, y);
+                ASSERT_EQ(ids.size(), expected_ids[k].size());
+                for (size_t li = 0; li < ids.size(); ++li)
+                    EXPECT_EQ(ids[li], expected_ids[k][li]) << "layer " << li << " at " << x << "," << y;
+            }
+    }
+    EXPECT_GT(bounded, 0u) << "some layer covers less than the viewport";
+    EXPECT_GT(culled, 0u) << "some draw of the journey is occlusion-culled at 320x180";
+}

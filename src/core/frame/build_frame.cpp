@@ -14,6 +14,7 @@
 
 #include "core/frame/colours.hpp"
 #include "core/frame/culler.hpp"
+#include "core/frame/occlusion.hpp"
 #include "core/molecule/template.hpp"
 
 namespace st::frame {
@@ -208,13 +209,14 @@ Layer base_layer(const plan::Layer& pl, const scale::ScaleParams& p, const View&
 
 void add_sphere_layer(const Genome& g, const plan::Layer& pl, const Colours& colours, const Frustum& fr, uint64_t gk, FrameCache& cache,
                       Layer& l, std::vector<PickEntry>& picks) {
+    PixelRect screen;
     for (const Range& scope : pl.ranges) {
         if (scope.size() == 0) continue;
         const uint64_t key = cache_key({gk, static_cast<uint64_t>(pl.instances), scope.begin, scope.end, colours.by_loci ? 1u : 0u,
                                         colours.overlay_key});
         SphereDraw d;
         d.block = cache.get<InstanceBlock>(key, [&] { return make_block(g, pl.instances, scope, colours.of(pl.instances), key); });
-        d.runs = visible_runs(g, pl.instances, scope, fr, &d.run_largest_px);
+        d.runs = visible_runs(g, pl.instances, scope, fr, &d.run_largest_px, &screen);
         d.id_base = scope.begin;
         d.mask = pl.mask_by_parent ? MaskId::Parent : MaskId::Self;
         d.fade = {scope, static_cast<float>(pl.fade_ends)};
@@ -227,6 +229,7 @@ void add_sphere_layer(const Genome& g, const plan::Layer& pl, const Colours& col
         picks.push_back(e);
         l.spheres.push_back(std::move(d));
     }
+    l.screen = screen;
 }
 
 std::shared_ptr<const TemplateTables> tables_for(const Assets& a, FrameCache& cache) {
@@ -311,8 +314,12 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
     };
     std::vector<Seen> seen;
     const double median = d.atoms ? tables->median_atom : tables->median_nucleotide;
+    PixelRect screen;
     for (uint32_t i = r.begin; i < r.end; ++i)
-        if (fr.intersects(pos[i], tables->radius)) seen.push_back({static_cast<float>(std::min(1e30, fr.axis_px(pos[i], median))), i});
+        if (fr.intersects(pos[i], tables->radius)) {
+            seen.push_back({static_cast<float>(std::min(1e30, fr.axis_px(pos[i], median))), i});
+            fr.extend(screen, pos[i], tables->radius);
+        }
     std::stable_sort(seen.begin(), seen.end(), [](const Seen& x, const Seen& y) { return x.typical > y.typical; });
     // Atoms under --atom-lod pixels on screen: their nucleosome is drawn from
     // the nucleotide table instead (one sphere per nucleotide, in the DNA's
@@ -389,7 +396,10 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
         le.tables = tables;
         picks.push_back(le);
         l.spheres.push_back(std::move(s));
+        for (const SphereInstance& k : strand->links.items)
+            if (fr.intersects({k.x, k.y, k.z}, k.r)) fr.extend(screen, {k.x, k.y, k.z}, k.r);
     }
+    l.screen = screen;
 }
 
 // The track as the legend shows it: at the level of the layer this point
@@ -500,7 +510,10 @@ Frame build_frame(const Genome& g, const plan::RenderPlan& plan, const scale::Sc
         if (pl.mask_layer >= 0 && pl.mask_layer < static_cast<int>(i)) l.masked_by = index_of[static_cast<size_t>(pl.mask_layer)];
         std::vector<PickEntry> picks;
         if (pl.needs_template) add_template_layer(g, pl, params, colours, assets, frustum, gk, cache, l, picks);
-        else add_sphere_layer(g, pl, colours, frustum, gk, cache, l, picks);
+        else {
+            add_sphere_layer(g, pl, colours, frustum, gk, cache, l, picks);
+            cull_occluded(f.view, l);
+        }
         index_of[i] = static_cast<int>(f.layers.size());
         f.layers.push_back(std::move(l));
         f.pick_table.push_back(std::move(picks));

@@ -25,6 +25,12 @@ public:
     double largest_px(Vec3 centre, double bound, double sphere) const;
     // The size on screen (pixels) of a sphere at `centre` on the view axis.
     double axis_px(Vec3 centre, double sphere) const;
+    // Grows `r` by the pixels the silhouette of a sphere (world nm) can
+    // cover, with kScreenMarginPx around it: the whole viewport for a sphere
+    // that reaches behind the eye's plane. An empty `r` starts a new union.
+    void extend(PixelRect& r, Vec3 centre, double radius) const;
+    static constexpr int kScreenMarginPx = 2;
+    long long screen_area() const { return static_cast<long long>(width_) * height_; }
 
 private:
     double eye_distance(Vec3 centre) const;
@@ -32,6 +38,7 @@ private:
     double rot_[9];  // world -> view rotation, row-major
     double near_, far_, tan_x_, tan_y_, kx_, ky_;
     double px_per_tan_;  // pixels per unit of tan(angle) off the view axis
+    int width_, height_;
 };
 
 // Runs of elements of level l inside scope r whose parent's bounding sphere
@@ -39,7 +46,10 @@ private:
 // meets the frustum. Consecutive visible parents merge into one run. With
 // `largest_px`, per run a bound on the size on screen of each of its
 // spheres (Frustum::largest_px over its parents' bounding spheres), so that
-// a renderer can draw a run as point sprites when they all fit.
-std::vector<Range> visible_runs(const Genome& g, LevelId l, Range r, const Frustum& f, std::vector<float>* largest_px = nullptr);
+// a renderer can draw a run as point sprites when they all fit. With
+// `screen`, the visible bounding spheres' silhouettes are added to it
+// (Frustum::extend).
+std::vector<Range> visible_runs(const Genome& g, LevelId l, Range r, const Frustum& f, std::vector<float>* largest_px = nullptr,
+                                PixelRect* screen = nullptr);
 
 }  // namespace st::frame

@@ -26,6 +26,14 @@ struct Viewport {
     int width = 0, height = 0;  // pixels
 };
 
+// A rectangle of the viewport in pixels: [x0, x1) x [y0, y1), rows counted
+// from the top (as images and picks count them).
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+    long long area() const { return empty() ? 0 : static_cast<long long>(x1 - x0) * (y1 - y0); }
+};
+
 // Camera-relative view: a world position p (nm) is drawn at
 // proj * view * (p - origin). `view` is a rotation only, so single precision
 // holds from the whole nucleus down to atoms. Matrices are column-major.
@@ -138,6 +146,11 @@ struct SphereDraw {
     float alpha = 1;          // coverage of the whole draw (linker DNA fades out with its level)
     bool fade_by_parent = false;  // the end fade counts parents (linker DNA: the strand's nucleosomes)
     bool by_base = false;     // nucleotide colouring reads the base code in SphereInstance::colour
+    // After occlusion culling (occlusion.hpp): the block indices of the runs'
+    // spheres that are not hidden behind others, ascending. A renderer that
+    // draws the runs as point sprites may draw only these.
+    bool occlusion_culled = false;
+    std::vector<uint32_t> visible;
 };
 
 // Every template sphere (nucleotides or atoms) at each visible nucleosome.
@@ -223,6 +236,12 @@ struct Layer {
     float mask_strength = 1;    // 1: hidden where the mask fails; less: that much transparent there
     bool outline = false;
     Ao ao;
+    // Where on screen the layer can draw anything: the union of its visible
+    // bounding spheres' silhouettes, with a margin (Frustum::kScreenMarginPx);
+    // nullopt: anywhere. The renderer clears, shades and composites the
+    // layer only there (a whole-screen pass costs ~8 ms at 1280x720 on
+    // llvmpipe, drawn or not).
+    std::optional<PixelRect> screen;
     uint64_t instances() const;  // spheres submitted
 };
 

@@ -34,7 +34,8 @@ json sphere_draw(const SphereDraw& d) {
     }
     return {{"level", std::string(level_name(d.block->level))}, {"block", range(d.block->range)}, {"id_base", d.id_base},
             {"mask_id", name(d.mask)}, {"fade", {{"scope", range(d.fade.scope)}, {"ends", d.fade.ends}}},
-            {"runs", runs}, {"instances", n}};
+            {"runs", runs}, {"instances", n},
+            {"not_occluded", d.occlusion_culled ? json(d.visible.size()) : json(nullptr)}};
 }
 
 json template_draw(const TemplateDraw& d) {
@@ -107,6 +108,7 @@ std::string to_json(const Frame& f, const Genome& g) {
                                {"flatten", l.flatten},
                                {"masked_by", l.masked_by},
                                {"outline", l.outline},
+                               {"screen", l.screen ? json{l.screen->x0, l.screen->y0, l.screen->x1, l.screen->y1} : json(nullptr)},
                                {"ao", {{"enabled", l.ao.enabled}, {"radius_nm", l.ao.radius_nm}, {"divisor", l.ao.divisor},
                                        {"samples", l.ao.samples}, {"strength", l.ao.strength}}},
                                {"spheres", spheres},

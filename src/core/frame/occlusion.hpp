@@ -1,0 +1,36 @@
+// Occlusion culling of a layer's small spheres on the CPU (the software
+// occlusion buffers of game engines, for spheres): a sphere whose whole
+// silhouette lies behind spheres in front of it is left out of the draw.
+// On llvmpipe the sphere pass is fragment-bound and every sphere writes its
+// depth (so nothing is rejected before it is shaded): a dense cell of 33,000
+// beads shades each covered pixel ~16 times. No GL.
+//
+// Conservative by construction (tests/core/frame/occlusion_test.cpp checks
+// it against ray casting): an occluder marks only the cells of a coarse
+// grid wholly inside its silhouette, at the depth of its back (no point of
+// it is farther), and a sphere is hidden only if every cell its silhouette
+// can touch holds a depth nearer than its front.
+#pragma once
+
+#include <cstddef>
+
+#include "core/frame/frame.hpp"
+
+namespace st::frame {
+
+struct OcclusionParams {
+    int cell_px = 2;               // side of a cell of the occlusion grid, pixels
+    size_t max_spheres = 400000;   // a layer with more is drawn whole (the test would cost more than it saves)
+    float max_sphere_px = 128;     // draws whose spheres may be larger on screen are drawn whole (quads)
+    double min_overdraw = 3;       // silhouettes' area over the layer's screen area under which culling does not pay
+};
+
+struct OcclusionStats {
+    size_t tested = 0, hidden = 0;
+};
+
+// Fills SphereDraw::visible (and occlusion_culled) for the layer's draws of small spheres (all
+// their runs under max_sphere_px) when the layer is dense enough.
+OcclusionStats cull_occluded(const View& v, Layer& l, const OcclusionParams& p = {});
+
+}  // namespace st::frame
