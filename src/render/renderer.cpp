@@ -26,6 +26,7 @@ constexpr int kMaxViewport = 16384;
 // (the outline lies one pixel outside the shape).
 constexpr int kClearMarginPx = 2;
 constexpr int kCompositeMarginPx = 1;
+constexpr long long kWholeClearFraction = 3;  // a rectangle over 1/3 of the viewport: the whole layer is cleared
 
 // The layer's screen rectangle grown by `margin`, in GL's window coordinates.
 GlRect layer_rect(const frame::Layer& l, int margin, int w, int h) {
@@ -89,16 +90,25 @@ struct Renderer::Impl {
     void draw_layer(const frame::Frame& f, size_t li, FrameStats& stats) {
         const frame::Layer& l = f.layers[li];
         const LayerTarget& g = targets->layer(li);
-        const GlRect cleared = layer_rect(l, kClearMarginPx, targets->width(), targets->height());
+        GlRect cleared = layer_rect(l, kClearMarginPx, targets->width(), targets->height());
+        // A scissored clear is drawn (a quad per target) where a whole one is
+        // a fast clear: clear everything when the rectangle is most of it.
+        const long long all = static_cast<long long>(targets->width()) * targets->height();
+        if (static_cast<long long>(cleared.w) * cleared.h * kWholeClearFraction > all) cleared = {0, 0, targets->width(), targets->height()};
         drawn[li] = cleared;
         scissor(cleared);
         clear_layer(g);
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
         glDisable(GL_BLEND);
+        // No scissor while the spheres draw: they lie inside the rectangle by
+        // construction, and llvmpipe clips every triangle against a scissor
+        // (the chromosome level was 15% slower with it).
+        glDisable(GL_SCISSOR_TEST);
         stats.spheres += spheres.draw(f.view, l, f.theme, gpu, stats.draws);
         stats.spheres += templates.draw(f.view, l, f.theme, gpu, stats.draws);
         mark(stats, kPassSpheres);
+        glEnable(GL_SCISSOR_TEST);
         glDisable(GL_DEPTH_TEST);
         screen.bind();
         if (l.ao.enabled) {

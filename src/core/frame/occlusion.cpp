@@ -46,13 +46,17 @@ public:
         // projected centre (tan is convex; 5% spare for rounding).
         const double dist = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
         if (occluder && d - r > v_.near_fade_nm[1] && dist > r) {
-            const double half = std::asin(r / dist);
-            out.inner = static_cast<float>(0.95 * 2 * std::tan(0.5 * half) * f_);
+            // Half-angle h = asin(r / D); 2 tan(h / 2) = 2 sin h / (1 + cos h).
+            const double sin_h = r / dist, cos_h = std::sqrt(1 - sin_h * sin_h);
+            out.inner = static_cast<float>(0.95 * 2 * sin_h / (1 + cos_h) * f_);
             // What a ray u meets first lies on the half of the sphere facing
             // along -u, so its depth is at most d + r sin(angle of u off the
-            // view axis); those rays are within `half` of the centre's direction.
-            const double off_axis = std::min(0.5 * M_PI, std::acos(std::min(1.0, d / dist)) + half);
-            out.back = static_cast<float>(d + r * std::sin(off_axis));
+            // view axis); those rays are within h of the centre's direction,
+            // which is at angle a = acos(d / D) off the axis: sin(min(a + h, 90 degrees)).
+            const double cos_a = std::min(1.0, d / dist), sin_a = std::sqrt(std::max(0.0, 1 - cos_a * cos_a));
+            const double cos_sum = cos_a * cos_h - sin_a * sin_h;
+            const double sin_sum = cos_sum <= 0 ? 1.0 : sin_a * cos_h + cos_a * sin_h;
+            out.back = static_cast<float>(d + r * sin_sum);
         }
         return out;
     }
