@@ -66,11 +66,11 @@ uint64_t SpherePass::draw(const frame::View& v, const frame::Layer& l, const fra
         glBindBuffer(GL_ARRAY_BUFFER, vbo);
         glEnableVertexAttribArray(0);
         glEnableVertexAttribArray(1);
-        const bool all_sprites = point_limit_px_ > 0 && d.run_largest_px.size() == d.runs.size() &&
-                                 std::all_of(d.run_largest_px.begin(), d.run_largest_px.end(), [&](float px) { return px <= point_limit_px_; });
-        if (d.occlusion_culled && all_sprites) {
-            // Only the spheres not hidden behind others: one draw of indexed
-            // points (gl_VertexID is the index, so ids and colours are the block's).
+        // Occlusion-culled: the small runs' spheres not hidden, as one draw of
+        // indexed points (gl_VertexID is the index, so ids and colours are
+        // the block's); the large runs as usual.
+        const bool culled = d.occlusion_culled && point_limit_px_ > 0 && d.occlusion_max_px <= point_limit_px_;
+        if (culled && !d.visible.empty()) {
             use(sprites_);
             glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, stride, nullptr);
             glVertexAttribIPointer(1, 2, GL_UNSIGNED_INT, stride, reinterpret_cast<const void*>(uintptr_t{16}));
@@ -84,12 +84,21 @@ uint64_t SpherePass::draw(const frame::View& v, const frame::Layer& l, const fra
             glDrawElements(GL_POINTS, static_cast<GLsizei>(d.visible.size()), GL_UNSIGNED_INT, nullptr);
             n += d.visible.size();
             ++draws;
-            continue;
         }
-        for (size_t k = 0; k < d.runs.size(); ++k) {
-            const Range& run = d.runs[k];
+        // The spheres too large for a sprite, as runs of consecutive indices.
+        std::vector<Range>& large = large_runs_;
+        large.clear();
+        if (culled)
+            for (uint32_t i : d.visible_large) {
+                const uint32_t id = b.range.begin + i;
+                if (!large.empty() && large.back().end == id) ++large.back().end;
+                else large.push_back({id, id + 1});
+            }
+        const std::vector<Range>& runs = culled ? large : d.runs;
+        for (size_t k = 0; k < runs.size(); ++k) {
+            const Range& run = runs[k];
             // Sprites where every sphere of the run fits one, quads elsewhere.
-            const bool sprites = point_limit_px_ > 0 && k < d.run_largest_px.size() && d.run_largest_px[k] <= point_limit_px_;
+            const bool sprites = !culled && point_limit_px_ > 0 && k < d.run_largest_px.size() && d.run_largest_px[k] <= point_limit_px_;
             const Shading& sh = sprites ? sprites_ : quads_;
             use(sh);
             const auto offset = static_cast<uintptr_t>(run.begin - b.range.begin) * sizeof(frame::SphereInstance);

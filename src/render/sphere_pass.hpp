@@ -30,7 +30,8 @@ private:
     };
     Shading quads_, sprites_;
     GLuint vao_ = 0;
-    GLuint indices_ = 0;  // element buffer of the occlusion-culled draws, refilled per draw
+    GLuint indices_ = 0;
+    std::vector<Range> large_runs_;  // scratch  // element buffer of the occlusion-culled draws, refilled per draw
     float point_limit_px_ = 0;  // largest point sprite drawn (0: quads only)
     GlApi api_;
 };

@@ -424,11 +424,22 @@ TEST(GlRender, ScissorAndOcclusionCullingChangeNothingDrawnOrPicked) {
     for (double s : {0.0, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 7.0}) {
         SCOPED_TRACE(s);
         const frame::Frame f = frame::build_frame(human(), plan::build_plan(human(), s, 0, focus, p), p, gl().assets, {kW, kH}, gl().cache);
+        // The same draws with every sprite-sized sphere back (a hidden one is
+        // drawn as the sprite it would have been), on the whole viewport.
         frame::Frame whole = f;
         for (auto& l : whole.layers) {
             if (l.screen && l.screen->area() < static_cast<long long>(kW) * kH) ++bounded;
             l.screen.reset();
-            for (auto& d : l.spheres) culled += d.occlusion_culled ? 1 : 0, d.occlusion_culled = false, d.visible.clear();
+            for (auto& d : l.spheres) {
+                if (!d.occlusion_culled) continue;
+                ++culled;
+                std::vector<uint32_t> all;
+                for (const Range& r : d.runs)
+                    for (uint32_t i = r.begin; i < r.end; ++i)
+                        if (!std::binary_search(d.visible_large.begin(), d.visible_large.end(), i - d.block->range.begin))
+                            all.push_back(i - d.block->range.begin);
+                d.visible = std::move(all);
+            }
         }
         renderer().draw(whole);
         const render::Image expected = renderer().read_image();

@@ -146,11 +146,15 @@ struct SphereDraw {
     float alpha = 1;          // coverage of the whole draw (linker DNA fades out with its level)
     bool fade_by_parent = false;  // the end fade counts parents (linker DNA: the strand's nucleosomes)
     bool by_base = false;     // nucleotide colouring reads the base code in SphereInstance::colour
-    // After occlusion culling (occlusion.hpp): the block indices of the runs'
-    // spheres that are not hidden behind others, ascending. A renderer that
-    // draws the runs as point sprites may draw only these.
+    // After occlusion culling (occlusion.hpp), the runs are replaced by two
+    // lists of block indices (ascending): `visible`, the spheres not hidden
+    // behind others, each certain to be a point sprite of at most
+    // occlusion_max_px, and `visible_large`, the spheres too large (or at
+    // the viewport's edge) for that, kept. A renderer that can draw sprites
+    // that large draws these lists (else every run).
     bool occlusion_culled = false;
-    std::vector<uint32_t> visible;
+    float occlusion_max_px = 0;
+    std::vector<uint32_t> visible, visible_large;
 };
 
 // Every template sphere (nucleotides or atoms) at each visible nucleosome.

@@ -35,7 +35,8 @@ json sphere_draw(const SphereDraw& d) {
     return {{"level", std::string(level_name(d.block->level))}, {"block", range(d.block->range)}, {"id_base", d.id_base},
             {"mask_id", name(d.mask)}, {"fade", {{"scope", range(d.fade.scope)}, {"ends", d.fade.ends}}},
             {"runs", runs}, {"instances", n},
-            {"not_occluded", d.occlusion_culled ? json(d.visible.size()) : json(nullptr)}};
+            {"not_occluded", d.occlusion_culled ? json(d.visible.size() + d.visible_large.size()) : json(nullptr)},
+            {"occlusion_max_px", d.occlusion_culled ? json(d.occlusion_max_px) : json(nullptr)}};
 }
 
 json template_draw(const TemplateDraw& d) {

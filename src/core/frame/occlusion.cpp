@@ -68,52 +68,99 @@ private:
     double rot_[9];
 };
 
+// The occlusion grid as a pyramid: level k has cells of cell << k pixels.
+// An occluder writes the coarsest level where its disc still spans a few
+// cells (so a large sphere costs as little as a small one); finish() pushes
+// every level's depths down to the finest (a coarse cell wholly inside a
+// disc has its children inside too) and then builds, level by level, the
+// farthest depth of each cell's children, which a test reads at the level
+// where the sphere's rectangle spans at most kTestCells cells a side.
 class Grid {
 public:
-    Grid(int width, int height, int cell)
-        : cell_(cell), w_((width + cell - 1) / cell), h_((height + cell - 1) / cell),
-          depth_(static_cast<size_t>(w_) * h_, std::numeric_limits<float>::infinity()) {}
+    Grid(int width, int height, int cell) : cell_(cell) {
+        for (int k = 0; k < kLevels; ++k) {
+            const int c = cell << k;
+            w_[k] = (width + c - 1) / c;
+            h_[k] = (height + c - 1) / c;
+            near_[k].assign(static_cast<size_t>(w_[k]) * h_[k], kEmpty);
+        }
+    }
 
     // Cells wholly inside the disc take the occluder's back depth.
     void occlude(const Seen& s) {
-        const auto cell = static_cast<float>(cell_);
+        int k = 0;
+        while (k + 1 < kLevels && s.inner > kWriteCells * static_cast<float>(cell_ << k)) ++k;
+        const auto cell = static_cast<float>(cell_ << k);
         const float reach = s.inner - 0.5f * std::sqrt(2.0f) * cell;  // cell centres this near: the whole cell inside
         if (reach <= 0) return;
         const int i0 = std::max(0, static_cast<int>(std::ceil((s.cx - reach) / cell - 0.5f)));
-        const int i1 = std::min(w_ - 1, static_cast<int>(std::floor((s.cx + reach) / cell - 0.5f)));
+        const int i1 = std::min(w_[k] - 1, static_cast<int>(std::floor((s.cx + reach) / cell - 0.5f)));
         const int j0 = std::max(0, static_cast<int>(std::ceil((s.cy - reach) / cell - 0.5f)));
-        const int j1 = std::min(h_ - 1, static_cast<int>(std::floor((s.cy + reach) / cell - 0.5f)));
+        const int j1 = std::min(h_[k] - 1, static_cast<int>(std::floor((s.cy + reach) / cell - 0.5f)));
         const float reach2 = reach * reach;
+        std::vector<float>& z = near_[k];
         for (int j = j0; j <= j1; ++j) {
-            const float dy = (static_cast<float>(j) + 0.5f) * static_cast<float>(cell_) - s.cy;
+            const float dy = (static_cast<float>(j) + 0.5f) * cell - s.cy;
             for (int i = i0; i <= i1; ++i) {
-                const float dx = (static_cast<float>(i) + 0.5f) * static_cast<float>(cell_) - s.cx;
+                const float dx = (static_cast<float>(i) + 0.5f) * cell - s.cx;
                 if (dx * dx + dy * dy > reach2) continue;
-                float& z = depth_[static_cast<size_t>(j) * w_ + i];
-                z = std::min(z, s.back);
+                float& v = z[static_cast<size_t>(j) * w_[k] + i];
+                v = std::min(v, s.back);
             }
+        }
+    }
+
+    void finish() {
+        for (int k = kLevels - 1; k > 0; --k)  // down: a child is as near as its parent says
+            for (int j = 0; j < h_[k - 1]; ++j)
+                for (int i = 0; i < w_[k - 1]; ++i) {
+                    float& v = near_[k - 1][static_cast<size_t>(j) * w_[k - 1] + i];
+                    v = std::min(v, near_[k][static_cast<size_t>(j / 2) * w_[k] + i / 2]);
+                }
+        far_[0] = near_[0];
+        for (int k = 1; k < kLevels; ++k) {  // up: the farthest of the children
+            far_[k].assign(static_cast<size_t>(w_[k]) * h_[k], -kEmpty);
+            for (int j = 0; j < h_[k - 1]; ++j)
+                for (int i = 0; i < w_[k - 1]; ++i) {
+                    float& v = far_[k][static_cast<size_t>(j / 2) * w_[k] + i / 2];
+                    v = std::max(v, far_[k - 1][static_cast<size_t>(j) * w_[k - 1] + i]);
+                }
         }
     }
 
     // Whether every cell the sphere's silhouette can touch is nearer than its front.
     bool hidden(const Seen& s) const {
         if (s.whole || s.rect.empty()) return false;
-        const int i0 = s.rect.x0 / cell_, i1 = (s.rect.x1 - 1) / cell_;
-        const int j0 = s.rect.y0 / cell_, j1 = (s.rect.y1 - 1) / cell_;
-        for (int j = j0; j <= j1; ++j)
-            for (int i = i0; i <= i1; ++i)
-                if (!(depth_[static_cast<size_t>(j) * w_ + i] < s.front)) return false;
+        int k = 0;
+        while (k + 1 < kLevels && ((s.rect.x1 - 1) / (cell_ << k) - s.rect.x0 / (cell_ << k) >= kTestCells ||
+                                   (s.rect.y1 - 1) / (cell_ << k) - s.rect.y0 / (cell_ << k) >= kTestCells))
+            ++k;
+        const int c = cell_ << k;
+        const std::vector<float>& z = far_[k];
+        for (int j = s.rect.y0 / c; j <= (s.rect.y1 - 1) / c; ++j)
+            for (int i = s.rect.x0 / c; i <= (s.rect.x1 - 1) / c; ++i)
+                if (!(z[static_cast<size_t>(j) * w_[k] + i] < s.front)) return false;
         return true;
     }
 
 private:
-    int cell_, w_, h_;
-    std::vector<float> depth_;
+    static constexpr int kLevels = 8;
+    static constexpr float kWriteCells = 4;  // an occluder's disc radius in cells of the level it writes
+    static constexpr int kTestCells = 16;     // a test's rectangle spans at most this many cells a side (+1)
+    static constexpr float kEmpty = std::numeric_limits<float>::infinity();
+    int cell_;
+    int w_[kLevels], h_[kLevels];
+    std::vector<float> near_[kLevels], far_[kLevels];
 };
 
-bool small_spheres(const SphereDraw& d, float max_px) {
-    if (d.runs.empty() || d.run_largest_px.size() != d.runs.size()) return false;
-    return std::all_of(d.run_largest_px.begin(), d.run_largest_px.end(), [&](float px) { return px <= max_px; });
+// Whether a sphere is certainly drawn as a point sprite no larger than
+// max_px: its rectangle (its silhouette with the 2 px margin, which covers
+// the sprite's 2% and quarter pixel) fits, away from the viewport's edge
+// (where a sprite is recentred and grown).
+bool sprite_sized(const Seen& s, const View& v, float max_px) {
+    if (s.whole || s.rect.empty()) return false;
+    if (s.rect.x0 <= 0 || s.rect.y0 <= 0 || s.rect.x1 >= v.width || s.rect.y1 >= v.height) return false;
+    return static_cast<float>(std::max(s.rect.x1 - s.rect.x0, s.rect.y1 - s.rect.y0)) <= max_px;
 }
 
 }  // namespace
@@ -125,8 +172,10 @@ OcclusionStats cull_occluded(const View& v, Layer& l, const OcclusionParams& p) 
     size_t count = 0;
     for (SphereDraw& d : l.spheres) {
         d.visible.clear();
+        d.visible_large.clear();
         d.occlusion_culled = false;
-        if (!small_spheres(d, p.max_sphere_px)) continue;
+        d.occlusion_max_px = p.max_sphere_px;
+        if (d.runs.empty()) continue;
         draws.push_back(&d);
         for (const Range& r : d.runs) count += r.size();
     }
@@ -152,19 +201,29 @@ OcclusionStats cull_occluded(const View& v, Layer& l, const OcclusionParams& p) 
     Grid grid(v.width, v.height, p.cell_px);
     for (const auto& s : seen)
         for (const Seen& x : s) grid.occlude(x);
+    grid.finish();
+    // Sprite-sized spheres are tested; larger ones are kept (they are the
+    // nearest, and few) and drawn as quads.
     for (size_t k = 0; k < draws.size(); ++k) {
         SphereDraw& d = *draws[k];
         size_t at = 0, hidden = 0;
-        std::vector<uint32_t> keep;
+        std::vector<uint32_t> keep, large;
         keep.reserve(seen[k].size());
-        for (const Range& r : d.runs)
+        for (size_t run = 0; run < d.runs.size(); ++run) {
+            // A run whose bound fits a sprite: every sphere of it is one, at the edge too.
+            const bool sprites = run < d.run_largest_px.size() && d.run_largest_px[run] <= p.max_sphere_px;
+            const Range& r = d.runs[run];
             for (uint32_t i = r.begin; i < r.end; ++i, ++at) {
-                if (grid.hidden(seen[k][at])) ++hidden;
+                const Seen& x = seen[k][at];
+                if (x.rect.empty() && !x.whole) ++hidden;  // off screen
+                else if (!sprites && !sprite_sized(x, v, p.max_sphere_px)) large.push_back(i - d.block->range.begin);
+                else if (grid.hidden(x)) ++hidden;
                 else keep.push_back(i - d.block->range.begin);
             }
+        }
         stats.tested += at;
         stats.hidden += hidden;
-        if (hidden > 0) d.visible = std::move(keep), d.occlusion_culled = true;
+        if (hidden > 0) d.visible = std::move(keep), d.visible_large = std::move(large), d.occlusion_culled = true;
     }
     return stats;
 }

@@ -21,7 +21,7 @@ namespace st::frame {
 struct OcclusionParams {
     int cell_px = 2;               // side of a cell of the occlusion grid, pixels
     size_t max_spheres = 400000;   // a layer with more is drawn whole (the test would cost more than it saves)
-    float max_sphere_px = 128;     // draws whose spheres may be larger on screen are drawn whole (quads)
+    float max_sphere_px = 128;     // runs whose spheres may be larger on screen are drawn whole (quads); they still occlude
     double min_overdraw = 3;       // silhouettes' area over the layer's screen area under which culling does not pay
 };
 
@@ -29,8 +29,8 @@ struct OcclusionStats {
     size_t tested = 0, hidden = 0;
 };
 
-// Fills SphereDraw::visible (and occlusion_culled) for the layer's draws of small spheres (all
-// their runs under max_sphere_px) when the layer is dense enough.
+// Fills SphereDraw::visible (and occlusion_culled) for the small spheres
+// of the layer's runs (under max_sphere_px) when the layer is dense enough.
 OcclusionStats cull_occluded(const View& v, Layer& l, const OcclusionParams& p = {});
 
 }  // namespace st::frame

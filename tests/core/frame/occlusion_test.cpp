@@ -91,7 +91,9 @@ void expect_conservative(const frame::View& v, const frame::Layer& l) {
     for (int k : nearest) {
         if (k < 0) continue;
         ++seen;
-        EXPECT_TRUE(std::binary_search(d.visible.begin(), d.visible.end(), static_cast<uint32_t>(k)))
+        const auto i = static_cast<uint32_t>(k);
+        EXPECT_TRUE(std::binary_search(d.visible.begin(), d.visible.end(), i) ||
+                    std::binary_search(d.visible_large.begin(), d.visible_large.end(), i))
             << "sphere " << k << " is in front at a pixel but was culled";
     }
     EXPECT_GT(seen, 0u);
@@ -125,9 +127,14 @@ TEST(Occlusion, SparseOrLargeOrFadingDrawsAreLeftWhole) {
     auto sparse = layer_of(cloud(20, 5, 600, {0, 0, -2000}, 3, false));
     EXPECT_EQ(frame::cull_occluded(v, sparse).hidden, 0u);
     EXPECT_FALSE(sparse.spheres[0].occlusion_culled);
+    // Spheres too large for the sprites the culled draw is made of are kept (drawn as quads).
     auto large = layer_of(cloud(3000, 50, 600, {0, 0, -2000}, 7, false));
-    large.spheres[0].run_largest_px = {500};  // quads: drawn whole
-    EXPECT_EQ(frame::cull_occluded(v, large).tested, 0u);
+    large.spheres[0].run_largest_px = {500};
+    frame::OcclusionParams quads;
+    quads.max_sphere_px = 4;
+    const auto stats = frame::cull_occluded(v, large, quads);
+    EXPECT_EQ(stats.hidden, 0u);
+    EXPECT_TRUE(large.spheres[0].visible.empty());
     auto fading = layer_of(cloud(3000, 50, 600, {0, 0, -2000}, 7, false));
     fading.spheres[0].alpha = 0.5f;  // a screen door hides nothing
     EXPECT_EQ(frame::cull_occluded(v, fading).hidden, 0u);
