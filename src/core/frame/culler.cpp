@@ -61,8 +61,12 @@ double Frustum::axis_px(Vec3 c, double sphere) const {
 
 void Frustum::extend(PixelRect& out, Vec3 c, double rad) const {
     const double p[3] = {c.x - origin_[0], c.y - origin_[1], c.z - origin_[2]};
-    const double v[2] = {rot_[0] * p[0] + rot_[1] * p[1] + rot_[2] * p[2], rot_[3] * p[0] + rot_[4] * p[1] + rot_[5] * p[2]};
-    const double d = -(rot_[6] * p[0] + rot_[7] * p[1] + rot_[8] * p[2]);
+    extend_view(out, rot_[0] * p[0] + rot_[1] * p[1] + rot_[2] * p[2], rot_[3] * p[0] + rot_[4] * p[1] + rot_[5] * p[2],
+                -(rot_[6] * p[0] + rot_[7] * p[1] + rot_[8] * p[2]), rad);
+}
+
+void Frustum::extend_view(PixelRect& out, double x, double y, double d, double rad) const {
+    const double v[2] = {x, y};
     const PixelRect all{0, 0, width_, height_};
     // Per axis, the tangents from the eye to the sphere in the plane of
     // that axis and the view axis (as shaders/impostor.glsl's point_sprite).

@@ -29,6 +29,9 @@ public:
     // cover, with kScreenMarginPx around it: the whole viewport for a sphere
     // that reaches behind the eye's plane. An empty `r` starts a new union.
     void extend(PixelRect& r, Vec3 centre, double radius) const;
+    // The same for a sphere already in view space: x, y across the view,
+    // d its depth in front of the eye (nm).
+    void extend_view(PixelRect& r, double x, double y, double d, double radius) const;
     static constexpr int kScreenMarginPx = 2;
     long long screen_area() const { return static_cast<long long>(width_) * height_; }
 

@@ -37,7 +37,7 @@ public:
             out.whole = true;  // cut by the section or around the eye
             return out;
         }
-        frustum_.extend(out.rect, {s.x, s.y, s.z}, r);
+        frustum_.extend_view(out.rect, x, y, d, r);
         out.cx = static_cast<float>((x / (d * v_.tan_half_x) * 0.5 + 0.5) * v_.width);
         out.cy = static_cast<float>((0.5 - y / (d * v_.tan_half_y) * 0.5) * v_.height);
         // A full-size sphere (beyond the near fade) occludes: the cone of
@@ -188,7 +188,9 @@ OcclusionStats cull_occluded(const View& v, Layer& l, const OcclusionParams& p) 
         const SphereDraw& d = *draws[k];
         // Partial coverage (a fading draw or its faded ends) is a screen door: not an occluder.
         const bool occluders = d.alpha >= 1 && d.fade.ends <= 0;
-        seen[k].reserve(count);
+        size_t n = 0;
+        for (const Range& r : d.runs) n += r.size();
+        seen[k].reserve(n);
         for (const Range& r : d.runs)
             for (uint32_t i = r.begin; i < r.end; ++i) {
                 seen[k].push_back(proj.see(d.block->items[i - d.block->range.begin], occluders));
