@@ -146,7 +146,7 @@ public:
 private:
     static constexpr int kLevels = 8;
     static constexpr float kWriteCells = 4;  // an occluder's disc radius in cells of the level it writes
-    static constexpr int kTestCells = 16;     // a test's rectangle spans at most this many cells a side (+1)
+    static constexpr int kTestCells = 8;     // a test's rectangle spans at most this many cells a side (+1)
     static constexpr float kEmpty = std::numeric_limits<float>::infinity();
     int cell_;
     int w_[kLevels], h_[kLevels];
