@@ -10,7 +10,8 @@ layout(location = 2) in vec3 a_rot1;
 layout(location = 3) in vec3 a_rot2;
 layout(location = 4) in uvec2 a_ids;     // nucleosome index, colour (palette index; highlight bit 24)
 
-uniform sampler2D u_template;  // row 0: xyz (nm, template frame), radius; row 1: element colour, nucleotide, base
+uniform sampler2D u_template;  // per block of kTableColumns items, row 0: xyz (nm, template frame), radius; row 1: element colour, nucleotide, base
+const int kTableColumns = 2048;  // template_pass.cpp's kTableColumns
 uniform sampler2D u_bases;     // base code / 255 per (nucleotide, nucleosome of the scope): reference or template
 uniform mat4 u_view;
 uniform mat4 u_proj;
@@ -57,8 +58,9 @@ vec3 colour_for(int mode, uint chrom, int element, int base) {
 void main() {
     int item = u_points ? gl_VertexID : gl_VertexID / 6;
     int corner_index = u_points ? 0 : gl_VertexID % 6;
-    vec4 t0 = texelFetch(u_template, ivec2(item, 0), 0);
-    vec4 t1 = texelFetch(u_template, ivec2(item, 1), 0);
+    ivec2 at = ivec2(item % kTableColumns, 2 * (item / kTableColumns));
+    vec4 t0 = texelFetch(u_template, at, 0);
+    vec4 t1 = texelFetch(u_template, at + ivec2(0, 1), 0);
     mat3 rot = transpose(mat3(a_rot0, a_rot1, a_rot2));
     vec3 world = a_pos + rot * t0.xyz;
     vec3 c = (u_view * vec4(world - u_origin, 1.0)).xyz;

@@ -78,7 +78,7 @@ set_target_properties(st_template_io PROPERTIES CXX_STANDARD 17)
 if(ST_FUZZ OR ST_SANITIZE)
   target_compile_options(st_template_io PRIVATE -fno-sanitize=shift-base)
 endif()
-target_include_directories(st_template_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(st_template_io PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${FAST_FLOAT_INCLUDE})
 target_link_libraries(st_template_io PUBLIC st_core PRIVATE st_warnings)
 st_core_library(st_template_io)
 
@@ -88,7 +88,9 @@ st_core_library(st_template_io)
 # st_template_io (gemmi); the HDF5 one (.cndb) in st_io_hdf5 where the build
 # has HDF5 (ST_WITH_HDF5; a browser build has none and says so).
 option(ST_WITH_HDF5 "read HDF5 .cndb trajectories (libhdf5)" ON)
-find_package(pugixml REQUIRED)
+# Chimera's .cmm markers are XML (pugixml, which Debian ships compiled for
+# the host only: a browser build has no .cmm reader and says so).
+option(ST_WITH_PUGIXML "read Chimera .cmm marker files (pugixml)" ON)
 add_library(st_formats STATIC
   io/formats.cpp
   io/genome_reader.cpp
@@ -97,11 +99,16 @@ add_library(st_formats STATIC
   io/nucle3d_reader.cpp
   io/sw_reader.cpp
   io/g3d_reader.cpp
-  io/cmm_reader.cpp
   io/bead_pdb_span.cpp)
 # stb's zlib decoder (.g3d) is header-only here: its include path, no library.
 target_include_directories(st_formats PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${FAST_FLOAT_INCLUDE} ${STB_INCLUDE_DIRS})
-target_link_libraries(st_formats PUBLIC st_core PRIVATE st_template_io st_warnings fmt::fmt pugixml::pugixml)
+target_link_libraries(st_formats PUBLIC st_core PRIVATE st_template_io st_warnings fmt::fmt)
+if(ST_WITH_PUGIXML)
+  find_package(pugixml REQUIRED)
+  target_sources(st_formats PRIVATE io/cmm_reader.cpp)
+  target_compile_definitions(st_formats PRIVATE ST_WITH_PUGIXML=1)
+  target_link_libraries(st_formats PRIVATE pugixml::pugixml)
+endif()
 if(ST_WITH_HDF5)
   find_package(HDF5 REQUIRED COMPONENTS C HL)
   add_library(st_io_hdf5 STATIC io/cndb_reader.cpp)
@@ -187,6 +194,7 @@ target_include_directories(st_query PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(st_query PUBLIC st_core st_app PRIVATE st_warnings fmt::fmt)
 st_core_library(st_query)
 
+if(NOT EMSCRIPTEN)  # a page has no files
 # st_io_files: everything that opens, maps or writes files.
 add_library(st_io_files STATIC
   io/files.cpp
@@ -218,6 +226,7 @@ else()
   message(STATUS "bigWig tracks: libBigWig not found (apt-get install libbigwig-dev); bigWig files are refused")
 endif()
 st_core_library(st_io_files)
+endif()
 
 # Configure-time layering check: no core library links a graphics or window
 # library, directly or through another target; the browser-linkable ones

@@ -8,7 +8,6 @@ add_custom_command(
   DEPENDS ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake ${ST_SHADER_FILES}
   COMMENT "Embedding shaders/")
 add_library(st_render STATIC
-  context.cpp
   gl_context.cpp
   gl_util.cpp
   gpu_cache.cpp
@@ -22,4 +21,11 @@ add_library(st_render STATIC
 target_include_directories(st_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # The renderer sees the frame's data types only: st_frame is linked for its
 # headers' types (and the pick resolution), not for the genome's traversal.
-target_link_libraries(st_render PUBLIC st_frame PRIVATE st_warnings PkgConfig::EPOXY PkgConfig::EGL)
+target_link_libraries(st_render PUBLIC st_frame PRIVATE st_warnings)
+if(EMSCRIPTEN)
+  # WebGL 2 through emscripten's GLES 3 (linked by the page, -sMAX_WEBGL_VERSION=2).
+else()
+  # The headless EGL context (the CLI, the tests) and GL through libepoxy.
+  target_sources(st_render PRIVATE context.cpp)
+  target_link_libraries(st_render PRIVATE PkgConfig::EPOXY PkgConfig::EGL)
+endif()

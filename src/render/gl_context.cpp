@@ -1,6 +1,6 @@
 #include "render/gl_context.hpp"
 
-#include <epoxy/gl.h>
+#include "render/gl.hpp"
 #include <fmt/format.h>
 #include <stdexcept>
 
@@ -15,7 +15,11 @@ std::string GlContext::description() const {
 CurrentContext::CurrentContext() {
     const auto* v = glGetString(GL_VERSION);
     if (!v) throw std::runtime_error("no current GL context");
+#ifdef __EMSCRIPTEN__
+    api_ = GlApi::Gles30;  // WebGL 2
+#else
     api_ = epoxy_is_desktop_gl() ? GlApi::Desktop33 : GlApi::Gles30;
+#endif
 }
 
 }  // namespace st::render

@@ -2,7 +2,7 @@
 // built from the GLSL files compiled into the binary.
 #pragma once
 
-#include <epoxy/gl.h>
+#include "render/gl.hpp"
 #include <stdexcept>
 #include <string>
 

@@ -4,7 +4,7 @@
 #pragma once
 
 #include <cstdint>
-#include <epoxy/gl.h>
+#include "render/gl.hpp"
 #include <functional>
 #include <unordered_map>
 

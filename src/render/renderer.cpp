@@ -5,7 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
-#include <epoxy/gl.h>
+#include "render/gl.hpp"
 #include <fmt/format.h>
 #include <optional>
 

@@ -3,7 +3,7 @@
 // Made for one viewport size; resize makes them anew.
 #pragma once
 
-#include <epoxy/gl.h>
+#include "render/gl.hpp"
 #include <vector>
 
 namespace st::render {

@@ -26,21 +26,29 @@ constexpr float kAtomSpriteMinPx = 0;
 constexpr uint64_t kNucleotideTableTag = 0x4e55434cull;  // "NUCL"
 constexpr uint64_t kAtomTableTag = 0x41544f4dull;        // "ATOM"
 
-// Row 0: xyz, radius; row 1: colour index, nucleotide (-1: none), base code, atomic number.
+// Items in blocks of kTableColumns (template.vert's kTableColumns): item i
+// is column i % kTableColumns of rows 2 * (i / kTableColumns) (xyz, radius)
+// and the row after it (colour index, nucleotide (-1: none), base code,
+// atomic number). GLES 3.0 and WebGL 2 promise textures 2048 wide, no more:
+// the 1AOI atoms (12,366) are seven blocks.
+constexpr int kTableColumns = 2048;
+
 GLuint table_texture(const std::vector<frame::TemplateItem>& items, size_t& bytes) {
     static_assert(sizeof(frame::TemplateItem) == 32);
-    const int w = static_cast<int>(items.size());
-    std::vector<float> data(static_cast<size_t>(w) * 8);
-    for (int i = 0; i < w; ++i) {
+    const int n = static_cast<int>(items.size());
+    const int w = std::min(n, kTableColumns), blocks = (n + kTableColumns - 1) / kTableColumns, h = 2 * blocks;
+    std::vector<float> data(static_cast<size_t>(w) * h * 4, 0.0f);
+    for (int i = 0; i < n; ++i) {
         const auto& it = items[static_cast<size_t>(i)];
         const float row0[4] = {it.x, it.y, it.z, it.r}, row1[4] = {it.colour, it.nucleotide, it.base, it.atomic_number};
+        const size_t at0 = (static_cast<size_t>(2 * (i / kTableColumns)) * w + i % kTableColumns) * 4, at1 = at0 + static_cast<size_t>(w) * 4;
         for (int k = 0; k < 4; ++k) {
-            data[static_cast<size_t>(i) * 4 + k] = row0[k];
-            data[static_cast<size_t>(w) * 4 + static_cast<size_t>(i) * 4 + k] = row1[k];
+            data[at0 + k] = row0[k];
+            data[at1 + k] = row1[k];
         }
     }
-    const GLuint t = make_texture(GL_RGBA32F, GL_RGBA, GL_FLOAT, w, 2, GL_NEAREST);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, 2, GL_RGBA, GL_FLOAT, data.data());
+    const GLuint t = make_texture(GL_RGBA32F, GL_RGBA, GL_FLOAT, w, h, GL_NEAREST);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, data.data());
     bytes = data.size() * sizeof(float);
     check_gl("template upload");
     return t;
@@ -75,7 +83,7 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
         if (d.visible.empty()) continue;
         const frame::TemplateTables& tt = *d.tables;
         const auto& items = d.atoms ? tt.atoms : tt.nucleotides;
-        if (static_cast<GLint>(items.size()) > max_texture_)
+        if (static_cast<GLint>((items.size() + kTableColumns - 1) / kTableColumns * 2) > max_texture_)
             throw GlError(fmt::format("template of {} spheres exceeds the texture size {}", items.size(), max_texture_));
         const GLuint table = gpu.texture(frame::cache_key({tt.key, d.atoms ? kAtomTableTag : kNucleotideTableTag}), [&](size_t& bytes) { return table_texture(items, bytes); });
         const frame::StrandData& s = *d.strand;

@@ -11,6 +11,7 @@
 #include <charconv>
 #include <cmath>
 #include <fmt/format.h>
+#include <fast_float/fast_float.h>
 #include <gemmi/resinfo.hpp>
 #include <map>
 #include <optional>
@@ -90,7 +91,7 @@ void check_coordinates(std::string_view line, uint64_t line_no, const std::strin
         std::string_view f = trim_blanks(line.substr(kFirst + i * kWidth, kWidth));
         if (!f.empty() && f.front() == '+') f.remove_prefix(1);
         double v = 0;
-        const auto r = std::from_chars(f.data(), f.data() + f.size(), v);
+        const auto r = fast_float::from_chars(f.data(), f.data() + f.size(), v);  // libc++ 14 (the browser build) has no double from_chars
         if (f.empty() || r.ec != std::errc() || r.ptr != f.data() + f.size())
             throw InputError(file, line_no, fmt::format("bad {} coordinate '{}' (columns {}-{})", kAxis[i],
                                                         printable(line.substr(kFirst + i * kWidth, kWidth)), kFirst + i * kWidth + 1,

@@ -154,14 +154,6 @@ std::vector<pugi::xml_node> marker_sets(const pugi::xml_document& doc, const Lin
 
 }  // namespace
 
-bool looks_cmm(std::string_view head) {
-    const size_t at = head.find("<marker_set");
-    if (at == std::string_view::npos) return false;
-    // Only an XML declaration, comments or space before it.
-    const std::string_view before = trim(head.substr(0, at));
-    return before.empty() || before.front() == '<';
-}
-
 Genome read_cmm(Bytes bytes, std::string_view name, const ImportOptions& o, ImportReport& report) {
     const std::string file(name);
     const std::string_view text = as_text(bytes);

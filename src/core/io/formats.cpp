@@ -33,6 +33,15 @@ std::string format_list(bool writable_only) {
     return s;
 }
 
+// Chimera markers (detected in every build; read where pugixml is).
+bool looks_cmm(std::string_view head) {
+    const size_t at = head.find("<marker_set");
+    if (at == std::string_view::npos) return false;
+    // Only an XML declaration, comments or space before it.
+    const std::string_view before = trim(head.substr(0, at));
+    return before.empty() || before.front() == '<';
+}
+
 bool looks_cndb(Bytes head) {
     static constexpr uint8_t kHdf5[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
     return head.size() >= 8 && std::equal(kHdf5, kHdf5 + 8, head.begin());

@@ -28,7 +28,13 @@ Genome load_genome_from_memory(std::span<const uint8_t> bytes, std::string_view 
         case Format::N3d: return read_n3d(bytes, n, o.import, report);
         case Format::G3d: return read_g3d(bytes, n, o.import, report);
         case Format::Nucle3d: return read_nucle3d(bytes, n, o.import, report);
-        case Format::Cmm: return read_cmm(bytes, n, o.import, report);
+        case Format::Cmm:
+#if ST_WITH_PUGIXML
+            return read_cmm(bytes, n, o.import, report);
+#else
+            throw InputError(n, 0, "Chimera .cmm files need a build with pugixml (this one has none); "
+                                   "convert it to .3dg or .stg with the desktop scaletrotter");
+#endif
         case Format::Sw: return read_sw(bytes, n, o.import, report);
         case Format::Cndb:
 #if ST_WITH_HDF5
