@@ -3,7 +3,8 @@
 # same under AddressSanitizer + UndefinedBehaviorSanitizer, and a short
 # libFuzzer run of each reader (GSS, .3dg, native, template and the bead
 # formats: .ndb, N3D, .nucle3d, .sw, .g3d, .cmm, PDB beads). FUZZ_SECONDS
-# (default 15) per target.
+# (default 15) per target. The browser build (scripts/web.sh) and its page
+# test in headless Chromium (tests/web/web_test.mjs) run after the first build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -13,6 +14,10 @@ echo "== build and test (warnings are errors)"
 cmake --preset ci >/dev/null
 cmake --build --preset ci -j "$jobs"
 ctest --preset ci -j "$jobs"
+
+echo "== the browser build and its test (headless Chromium, SwiftShader WebGL 2)"
+bash scripts/web.sh --build
+node --experimental-websocket tests/web/web_test.mjs
 
 echo "== build and test under ASan + UBSan"
 cmake --preset ci-asan >/dev/null

@@ -1,0 +1,529 @@
+#include "web_app.hpp"
+
+#include "render/gl.hpp"
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "core/app/search.hpp"
+#include "core/frame/caption.hpp"
+#include "core/frame/colours.hpp"
+#include "core/frame/pick.hpp"
+#include "core/io/formats.hpp"
+#include "core/molecule/template.hpp"
+#include "core/plan/plan.hpp"
+#include "core/scale/semantic.hpp"
+#include "core/synth/fill.hpp"
+#include "core/synth/generator.hpp"
+
+namespace st::web {
+namespace {
+
+using json = nlohmann::json;
+
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+bool same_target(const std::optional<app::ClickTarget>& a, const std::optional<app::ClickTarget>& b) {
+    if (a.has_value() != b.has_value()) return false;
+    return !a || (a->level == b->level && a->element == b->element);
+}
+
+std::string hex(frame::Rgb c) {
+    auto b = [](float v) { return static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)); };
+    return fmt::format("#{:02x}{:02x}{:02x}", b(c.r), b(c.g), b(c.b));
+}
+
+}  // namespace
+
+WebApp::WebApp() : ctx_(std::make_unique<render::CurrentContext>()), cache_(std::make_unique<frame::FrameCache>()) {
+    assets_.nucleosome_template = &molecule::builtin_template();
+}
+
+WebApp::~WebApp() = default;
+
+std::string WebApp::generate(const std::string& preset) {
+    synth::GeneratorOptions o;
+    if (!synth::apply_preset(preset, o)) return fmt::format("unknown preset '{}'", preset);
+    o.threads = 1;  // a page without SharedArrayBuffer has one thread
+    const auto t0 = Clock::now();
+    try {
+        Genome g = synth::generate(o);
+        install(std::move(g), "built-in genome (" + preset + ")", {fmt::format("generated in {:.0f} ms", ms_since(t0))});
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    return "";
+}
+
+std::string WebApp::open(std::span<const uint8_t> bytes, const std::string& name) {
+    try {
+        io::ImportReport report;
+        Genome g = io::load_genome_from_memory(bytes, name, std::nullopt, {}, report);
+        std::vector<std::string> notes;
+        if (synth::can_fill(g)) {
+            synth::FillOptions f;
+            f.threads = 1;
+            synth::fill_missing_levels(g, f);
+            notes.push_back(synth::generated_note(g));
+        }
+        install(std::move(g), name, notes);
+    } catch (const std::exception& e) {
+        error_ = fmt::format("cannot open {}: {}", name, e.what());
+        return error_;
+    }
+    return "";
+}
+
+void WebApp::install(Genome g, const std::string& name, const std::vector<std::string>& notes) {
+    const bool first = !genome_;
+    renderer_.reset();
+    cache_ = std::make_unique<frame::FrameCache>();
+    genome_ = std::make_unique<Genome>(std::move(g));
+    genome_name_ = name;
+    notes_ = notes;
+    nav_.emplace(*genome_, plan::resolve_focus(*genome_, {}, params_), 0.0);
+    input_.emplace(*nav_);
+    if (width_ >= 16 && height_ >= 16) renderer_ = std::make_unique<render::Renderer>(*ctx_, frame::Viewport{width_, height_});
+    have_frame_ = false;
+    hover_target_.reset();
+    hover_ = {};
+    if (!first) error_.clear();
+    status_ = "loaded " + name;
+    touch();
+}
+
+void WebApp::resize(int width_px, int height_px, double css_per_px) {
+    css_per_px_ = css_per_px > 0 ? css_per_px : 1;
+    if (width_px == width_ && height_px == height_) return;
+    width_ = width_px;
+    height_ = height_px;
+    if (genome_ && !renderer_ && width_ >= 16 && height_ >= 16)
+        renderer_ = std::make_unique<render::Renderer>(*ctx_, frame::Viewport{width_, height_});
+    touch();
+}
+
+bool WebApp::moving() const {
+    if (!nav_) return false;
+    const double since = std::chrono::duration<double>(Clock::now() - last_input_).count();
+    return nav_->animating() || (input_ && input_->dragging()) || since < kSettleSeconds;
+}
+
+bool WebApp::tick() {
+    const auto now = Clock::now();
+    const double dt = std::chrono::duration<double>(now - last_tick_).count();
+    last_tick_ = now;
+    if (!genome_ || !renderer_) return false;
+    if (nav_->update(dt)) dirty_ = true;
+    bool drew = false;
+    try {
+        const bool mv = moving();
+        if (mv && dirty_) render_view(false), drew = true;
+        else if (!mv && (dirty_ || !frame_full_)) render_view(true), drew = true;
+        update_hover();
+    } catch (const std::exception& e) {
+        error_ = fmt::format("drawing failed: {}", e.what());
+        dirty_ = false;
+        frame_full_ = true;
+    }
+    if (drew) {
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glViewport(0, 0, width_, height_);
+        renderer_->present(width_, height_);
+    }
+    return drew;
+}
+
+void WebApp::render_view(bool full) {
+    const double div = full ? 1.0 : kMotionDivisors[motion_step_];
+    const int w = std::max(16, static_cast<int>(std::lround(width_ / div)));
+    const int h = std::max(16, static_cast<int>(std::lround(height_ / div)));
+    renderer_->resize({w, h});
+    const auto t0 = Clock::now();
+    plan::RenderPlan p = nav_->plan(*genome_, params_);
+    if (hover_target_) app::Navigator::highlight(p, *genome_, *hover_target_, kHoverHighlight);
+    scale::ScaleParams q = params_;
+    if (!full) q.atom_lod_px = std::max(q.atom_lod_px, kMotionAtomLodPx);
+    frame_ = frame::build_frame(*genome_, p, q, assets_, {w, h}, *cache_);
+    blank_ = p.blank() ? fmt::format("{}: this genome has no data for this level (its finest level is {})", scale::info(p.level).name,
+                                     level_name(genome_->finest()))
+                       : "";
+    build_ms_ = ms_since(t0);
+    if (!full || ssao_ == 0)
+        for (auto& l : frame_.layers) l.ao.enabled = false;
+    const auto stats = renderer_->draw(frame_);
+    glFinish();
+    frame_ms_ = ms_since(t0);
+    if (full) full_ms_ = frame_ms_;
+    if (!full) {
+        const int last = static_cast<int>(std::size(kMotionDivisors)) - 1;
+        if (frame_ms_ > kMotionBudgetMs * 1.2 && motion_step_ < last) ++motion_step_;
+        else if (frame_ms_ < kMotionBudgetMs * 0.45 && motion_step_ > 0) --motion_step_;
+    }
+    spheres_ = stats.spheres;
+    frame_w_ = w;
+    frame_h_ = h;
+    ++frames_;
+    have_frame_ = true;
+    frame_full_ = full;
+    dirty_ = false;
+    if (full) cursor_moved_ = true;
+    scale_history_.push_back(p.scale);
+}
+
+frame::PickResult WebApp::pick_at(double x, double y) {
+    if (!have_frame_ || !renderer_ || width_ <= 0 || height_ <= 0) return {};
+    const double sx = static_cast<double>(renderer_->width()) / width_, sy = static_cast<double>(renderer_->height()) / height_;
+    const auto ids = renderer_->pixel_ids(static_cast<int>(x * sx), static_cast<int>(y * sy));
+    return frame::resolve_pick(*genome_, frame_, ids);
+}
+
+void WebApp::update_hover() {
+    const bool inside = cursor_x_ >= 0 && cursor_y_ >= 0 && cursor_x_ < width_ && cursor_y_ < height_;
+    if (!inside || (input_ && input_->dragging())) {
+        if (hover_target_) {
+            hover_target_.reset();
+            dirty_ = true;
+        }
+        hover_ = {};
+        return;
+    }
+    if (!cursor_moved_) return;
+    cursor_moved_ = false;
+    const auto hit = pick_at(cursor_x_, cursor_y_);
+    const auto t = nav_->click_target(*genome_, hit);
+    hover_ = app::describe(*genome_, hit, genes_->fits(genome_->assembly) ? genes_ : nullptr, true);
+    if (!same_target(t, hover_target_)) {
+        hover_target_ = t;
+        touch();
+    }
+}
+
+void WebApp::mouse_move(double x, double y) {
+    cursor_x_ = x / css_per_px_;
+    cursor_y_ = y / css_per_px_;
+    cursor_moved_ = true;
+    if (!input_) return;
+    const bool was = input_->dragging();
+    input_->move(cursor_x_, cursor_y_, height_);
+    if (input_->dragging() || was) touch();
+}
+
+void WebApp::mouse_leave() {
+    cursor_x_ = cursor_y_ = -1;
+    cursor_moved_ = true;
+}
+
+void WebApp::mouse_button(int button, bool down, double x, double y) {
+    if (!input_) return;
+    const app::Button b = button == 0 ? app::Button::Left : button == 2 ? app::Button::Right : app::Button::Middle;
+    x /= css_per_px_;
+    y /= css_per_px_;
+    if (down) input_->press(b, x, y);
+    else if (auto a = input_->release(b, x, y, *genome_, params_)) handle(*a);
+    touch();
+}
+
+void WebApp::wheel(double notches, bool shift) {
+    if (!input_) return;
+    input_->wheel(notches, shift);
+    touch();
+}
+
+void WebApp::key(const std::string& name, bool shift) {
+    if (!input_) return;
+    auto k = app::key_from_name(name);
+    if (!k) return;
+    k->shift = shift && name != "+";
+    if (auto a = input_->key(*k)) handle(*a);
+    touch();
+}
+
+void WebApp::handle(const app::AppAction& a) {
+    if (a.kind != app::AppAction::Kind::Click) return;  // screenshots, help: the page's own buttons
+    const auto hit = pick_at(a.x, a.y);
+    try {
+        if (nav_->click(*genome_, hit, params_)) {
+            const auto spec = nav_->focus_spec(*genome_);
+            const auto bp = static_cast<uint32_t>(std::max<int64_t>(spec.bp, 0));
+            status_ = "focus: " + app::range_label(spec.chromosome, {bp, bp});
+        }
+    } catch (const std::exception& e) {
+        error_ = e.what();
+    }
+    hover_target_.reset();
+    touch();
+}
+
+std::string WebApp::search(const std::string& text) {
+    if (!genome_ || !nav_) return "no genome yet";
+    try {
+        const app::SearchHit hit = app::search(text, *genome_, *genes_);
+        nav_->focus_on(*genome_, hit.spec, params_, static_cast<double>(scale::Semantic::Chromosome));
+        status_ = "found " + hit.label;
+        error_.clear();
+        hover_target_.reset();
+        touch();
+        return "";
+    } catch (const std::exception& e) {
+        error_ = e.what();
+        return error_;
+    }
+}
+
+std::string WebApp::complete(const std::string& prefix) const {
+    json out = json::array();
+    if (prefix.empty()) return out.dump();
+    for (const app::Gene* g : genes_->complete(prefix, 12))
+        out.push_back({{"symbol", g->symbol}, {"description", g->description}, {"chrom", g->chrom}, {"start", g->start}});
+    return out.dump();
+}
+
+void WebApp::go_to_scale(double s) {
+    if (nav_) nav_->go_to_scale(s), touch();
+}
+void WebApp::set_scale(double s) {
+    if (nav_) nav_->set_scale(s), touch();
+}
+void WebApp::set_offset(double o) {
+    if (nav_) nav_->set_offset(o), touch();
+}
+void WebApp::home() {
+    if (nav_) nav_->home(), touch();
+}
+
+std::string WebApp::set_param(const std::string& name, double value) {
+    for (const auto& s : scale::param_specs()) {
+        if (name != s.name) continue;
+        if (!(value >= s.min && value <= s.max)) return fmt::format("{}: {} is outside {}..{}", name, value, s.min, s.max);
+        scale::ScaleParams p = params_;
+        p.*s.field = value;
+        if (auto why = scale::check(p); !why.empty()) return why;
+        params_ = p;
+        touch();
+        return "";
+    }
+    return "unknown parameter " + name;
+}
+
+void WebApp::reset_params() {
+    params_ = {};
+    touch();
+}
+
+std::string WebApp::load_params(const std::string& text) {
+    try {
+        params_ = scale::params_from_json(text, "preset");
+        touch();
+        return "";
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+}
+
+std::string WebApp::use_preset(const std::string& name) {
+    try {
+        params_ = scale::builtin_preset(name);
+        touch();
+        return "";
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+}
+
+std::string WebApp::params_file() const { return scale::params_to_json(params_); }
+
+std::string WebApp::params_json() const {
+    const scale::ScaleParams defaults;
+    json out = json::array();
+    for (const auto& s : scale::param_specs())
+        out.push_back({{"name", s.name}, {"help", s.help}, {"value", params_.*s.field}, {"default", defaults.*s.field}, {"min", s.min}, {"max", s.max}});
+    return out.dump();
+}
+
+void WebApp::set_histones(bool on) {
+    params_.histones = on ? 1 : 0;
+    touch();
+}
+
+void WebApp::set_ssao(int quality) {
+    ssao_ = std::clamp(quality, 0, 2);
+    if (ssao_ == 1) params_.ssao_samples = std::min(params_.ssao_samples, 8.0);
+    if (ssao_ == 2) params_.ssao_samples = scale::ScaleParams{}.ssao_samples;
+    touch();
+}
+
+std::string WebApp::set_view(const std::string& focus, double s, double offset) {
+    if (!genome_ || !nav_) return "no genome yet";
+    try {
+        if (!focus.empty()) {
+            const app::SearchHit hit = app::search(focus, *genome_, *genes_);
+            nav_->focus_on(*genome_, hit.spec, params_);
+        }
+        nav_->set_scale(std::clamp(s, 0.0, static_cast<double>(scale::kSemanticCount - 1)));
+        nav_->set_offset(offset);
+        touch();
+        return "";
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+}
+
+std::string WebApp::state_json() const {
+    json s;
+    s["loaded"] = genome_ != nullptr;
+    s["error"] = error_;
+    s["status"] = status_;
+    s["genome"] = genome_name_;
+    s["notes"] = notes_;
+    if (nav_ && genome_) {
+        const double sc = nav_->scale();
+        const int level = std::clamp(static_cast<int>(std::floor(sc + 1e-9)), 0, scale::kSemanticCount - 1);
+        s["scale"] = sc;
+        s["scale_goal"] = nav_->scale_goal();
+        s["offset"] = nav_->offset();
+        s["level"] = level;
+        s["level_name"] = scale::info(static_cast<scale::Semantic>(level)).name;
+        const auto spec = nav_->focus_spec(*genome_);
+        s["focus"] = {{"chromosome", spec.chromosome}, {"copy", spec.copy_index}, {"bp", spec.bp}};
+        const auto& chrom = genome_->chromosomes[nav_->focus().chromosome];
+        s["focus"]["label"] = app::copy_label(*genome_, nav_->focus().chromosome);
+        s["focus"]["length"] = chrom.length;
+        s["focus"]["band"] = app::Cytobands::builtin().band_at(chrom.name, static_cast<uint32_t>(std::max<int64_t>(spec.bp, 0)));
+        s["moving"] = moving();
+    }
+    s["hover"] = {{"title", hover_.title}, {"lines", hover_.lines}};
+    s["frame"] = {{"ms", frame_ms_}, {"build_ms", build_ms_}, {"full_ms", full_ms_}, {"full", frame_full_}, {"width", frame_w_},
+                  {"height", frame_h_}, {"spheres", spheres_}, {"count", frames_}};
+    s["blank"] = blank_;
+    return s.dump();
+}
+
+std::string WebApp::static_json() const {
+    json s;
+    json levels = json::array();
+    for (const auto& i : scale::semantic_table()) levels.push_back(std::string(i.name));
+    s["levels"] = levels;
+    json chroms = json::array();
+    if (genome_) {
+        for (uint32_t c = 0; c < genome_->chromosomes.size(); ++c) {
+            const auto& ch = genome_->chromosomes[c];
+            chroms.push_back({{"index", c}, {"name", ch.name}, {"copy", ch.copy_index}, {"label", app::copy_label(*genome_, c)},
+                              {"length", ch.length}, {"colour", hex(frame::chromosome_colour(ch.name, ch.copy_index))}});
+        }
+    }
+    s["chromosomes"] = chroms;
+    s["presets"] = synth::preset_names();
+    return s.dump();
+}
+
+std::string WebApp::cytobands_json(const std::string& chrom) const {
+    json out = json::array();
+    for (const auto& b : app::Cytobands::builtin().of(chrom))
+        out.push_back({{"start", b.start}, {"end", b.end}, {"name", b.name}, {"stain", b.stain}, {"shade", app::Cytobands::shade(b.stain)}});
+    return out.dump();
+}
+
+const render::Image& WebApp::screenshot(int w, int h) {
+    shot_ = {};
+    if (!genome_ || !nav_) return shot_;
+    if (w <= 0 || h <= 0) w = width_, h = height_;
+    try {
+        render::Renderer shot(*ctx_, {w, h});
+        const plan::RenderPlan p = nav_->plan(*genome_, params_);
+        const frame::Frame f = frame::build_frame(*genome_, p, params_, assets_, {w, h}, *cache_);
+        shot.draw(f);
+        shot_ = shot.read_image();
+        frame::burn_caption(shot_.rgba, shot_.width, shot_.height, f.generated);
+        status_ = fmt::format("screenshot {}x{}, scale {:.2f}, {}", w, h, p.scale, scale::info(p.level).name);
+    } catch (const std::exception& e) {
+        error_ = fmt::format("screenshot: {}", e.what());
+    }
+    return shot_;
+}
+
+const render::Image& WebApp::read_canvas() {
+    shot_ = {};
+    if (!genome_ || !renderer_) return shot_;
+    try {
+        render_view(true);
+        shot_ = renderer_->read_image();
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glViewport(0, 0, width_, height_);
+        renderer_->present(width_, height_);
+    } catch (const std::exception& e) {
+        error_ = fmt::format("reading the canvas: {}", e.what());
+        shot_ = {};
+    }
+    return shot_;
+}
+
+app::ViewState WebApp::view_state() const {
+    app::ViewState v;
+    if (nav_ && genome_) {
+        v.scale = std::clamp(nav_->scale() + nav_->offset(), 0.0, static_cast<double>(scale::kSemanticCount - 1));
+        v.level = std::string(scale::info(static_cast<scale::Semantic>(std::min(static_cast<int>(v.scale), scale::kSemanticCount - 1))).name);
+        const auto spec = nav_->focus_spec(*genome_);
+        v.focus_chromosome = spec.chromosome;
+        v.focus_bp = spec.bp;
+    }
+    v.genome = genome_name_;
+    v.error = error_;
+    v.scale_history = scale_history_;
+    v.generated = frame_.generated;
+    v.blank = blank_;
+    v.instances = frame_.instances();
+    return v;
+}
+
+std::string WebApp::script_load(const std::string& text, const std::string& name) {
+    try {
+        script_ = app::parse_script(text, name);
+        return "";
+    } catch (const std::exception& e) {
+        script_.clear();
+        return e.what();
+    }
+}
+
+std::string WebApp::script_run(int i) {
+    using Op = app::ScriptStep::Op;
+    if (i < 0 || i >= script_size()) return json{{"kind", "quit"}}.dump();
+    const app::ScriptStep& s = script_[static_cast<size_t>(i)];
+    auto failed = [&](const std::string& why) { return json{{"kind", "failed"}, {"line", s.line}, {"message", why}}.dump(); };
+    const json next = {{"kind", "next"}};
+    switch (s.op) {
+        case Op::Wheel: wheel(s.x, s.fine); return next.dump();
+        case Op::Move: mouse_move(s.x * css_per_px_, s.y * css_per_px_); return next.dump();
+        case Op::Click:
+            mouse_move(s.x * css_per_px_, s.y * css_per_px_);
+            mouse_button(0, true, s.x * css_per_px_, s.y * css_per_px_);
+            mouse_button(0, false, s.x * css_per_px_, s.y * css_per_px_);
+            return next.dump();
+        case Op::Key:
+            if (input_)
+                if (auto a = input_->key(s.key)) handle(*a);
+            touch();
+            return next.dump();
+        case Op::Type: return next.dump();
+        case Op::Search: search(s.text); return next.dump();
+        case Op::Mark: scale_history_.clear(); return next.dump();
+        case Op::Expect: {
+            const std::string why = app::check(s, view_state());
+            return why.empty() ? next.dump() : failed(why);
+        }
+        case Op::Wait: return json{{"kind", "wait"}, {"seconds", s.x}}.dump();
+        case Op::WaitIdle: return json{{"kind", "wait-idle"}}.dump();
+        case Op::Drag:
+            return json{{"kind", "drag"}, {"button", s.button == app::Button::Left ? 0 : s.button == app::Button::Middle ? 1 : 2},
+                        {"x0", s.x}, {"y0", s.y}, {"x1", s.x1}, {"y1", s.y1}, {"steps", std::max(1, s.steps)}}.dump();
+        case Op::Screenshot: return json{{"kind", "screenshot"}, {"path", s.text}, {"width", s.width}, {"height", s.height}}.dump();
+        case Op::Open: return json{{"kind", "open"}, {"path", s.text}}.dump();
+        case Op::ShowPanels: return next.dump();  // the page's panels are always shown
+        case Op::Quit: return json{{"kind", "quit"}}.dump();
+        default: return failed("this command is not in the browser build (the desktop viewer's tools, tracks, maps, memory marks)");
+    }
+}
+
+}  // namespace st::web
