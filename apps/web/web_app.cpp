@@ -119,7 +119,11 @@ bool WebApp::tick() {
     bool drew = false;
     try {
         const bool mv = moving();
-        if (mv && dirty_) render_view(false), drew = true;
+        if (mv && dirty_) {
+            render_view(false);
+            drew = true;
+            adapt_motion(now);
+        }
         else if (!mv && (dirty_ || !frame_full_)) render_view(true), drew = true;
         update_hover();
     } catch (const std::exception& e) {
@@ -133,6 +137,20 @@ bool WebApp::tick() {
         renderer_->present(width_, height_);
     }
     return drew;
+}
+
+// The next motion frame's resolution. WebGL draws in the browser's GPU
+// process, after the calls return: what a frame costs is the time between
+// motion frames (the page's animation frames wait for the GPU), not the
+// time of the calls; coarser when over the budget, finer when well under.
+void WebApp::adapt_motion(Clock::time_point now) {
+    const double interval = std::chrono::duration<double, std::milli>(now - last_motion_).count();
+    const bool consecutive = last_motion_ != Clock::time_point{} && interval < 1000;
+    last_motion_ = now;
+    const double cost = consecutive ? std::max(frame_ms_, interval) : frame_ms_;
+    const int last = static_cast<int>(std::size(kMotionDivisors)) - 1;
+    if (cost > kMotionBudgetMs * 1.2 && motion_step_ < last) ++motion_step_;
+    else if (cost < kMotionBudgetMs * 0.45 && motion_step_ > 0) --motion_step_;
 }
 
 void WebApp::render_view(bool full) {
@@ -156,11 +174,6 @@ void WebApp::render_view(bool full) {
     glFinish();
     frame_ms_ = ms_since(t0);
     if (full) full_ms_ = frame_ms_;
-    if (!full) {
-        const int last = static_cast<int>(std::size(kMotionDivisors)) - 1;
-        if (frame_ms_ > kMotionBudgetMs * 1.2 && motion_step_ < last) ++motion_step_;
-        else if (frame_ms_ < kMotionBudgetMs * 0.45 && motion_step_ > 0) --motion_step_;
-    }
     spheres_ = stats.spheres;
     frame_w_ = w;
     frame_h_ = h;

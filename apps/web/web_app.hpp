@@ -106,6 +106,7 @@ public:
 private:
     void install(Genome g, const std::string& name, const std::vector<std::string>& notes);
     void render_view(bool full);
+    void adapt_motion(Clock::time_point now);
     frame::PickResult pick_at(double x, double y);
     void update_hover();
     void handle(const app::AppAction& a);
@@ -134,7 +135,7 @@ private:
     int motion_step_ = 2;
     int frame_w_ = 0, frame_h_ = 0;
     uint64_t spheres_ = 0, frames_ = 0;
-    Clock::time_point last_input_ = Clock::now(), last_tick_ = Clock::now();
+    Clock::time_point last_input_ = Clock::now(), last_tick_ = Clock::now(), last_motion_{};
     double cursor_x_ = -1, cursor_y_ = -1;  // device pixels
     bool cursor_moved_ = false;
     std::optional<app::ClickTarget> hover_target_;
