@@ -21,7 +21,7 @@ window.addEventListener('unhandledrejection', (e) => test.errors.push(String(e.r
 function bind() {
   const s = 'string', n = 'number';
   const f = (name, ret, args) => { ST[name] = M.cwrap('st_' + name, ret, args); };
-  f('init', s, [s]); f('generate', s, [s]); f('open', s, [n, n, s]);
+  f('init', s, [s]); f('generate_start', s, [s]); f('generate_step', n, [n]); f('open', s, [n, n, s]);
   f('resize', null, [n, n, n]); f('tick', n, []);
   f('mouse_move', null, [n, n]); f('mouse_button', null, [n, n, n, n]); f('mouse_leave', null, []);
   f('wheel', null, [n, n]); f('key', null, [s, n]);
@@ -84,12 +84,27 @@ async function stStart() {
   if (h.script) runScriptUrl(h.script);
 }
 
+// The built-in genome, one chromosome at a time between animation frames:
+// the page stays responsive and the bar shows how far it is.
 async function makeGenome(preset) {
   setLoading(`Making the built-in genome (${preset}) in the page…`);
+  const bar = $('loadbar');
+  bar.value = 0; bar.max = 1;
   await nextPaint();
   const t = performance.now();
-  const e = ST.generate(preset);
+  let e = ST.generate_start(preset);
+  if (!e) {
+    for (;;) {
+      const f = ST.generate_step(80);
+      if (f >= 1) break;
+      if (f < 0) { e = JSON.parse(ST.state()).error || 'the genome could not be made'; break; }
+      bar.value = f;
+      $('loadtext').textContent = `Making the built-in genome (${preset}) in the page: ${(100 * f).toFixed(0)}%`;
+      await new Promise((r) => (document.hidden ? setTimeout(r, 0) : requestAnimationFrame(() => r())));  // rAF waits while the tab is hidden
+    }
+  }
   test.generateMs = performance.now() - t;
+  bar.removeAttribute('value');
   setLoading('');
   if (e) showError(e);
   afterGenome();

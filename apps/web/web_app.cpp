@@ -43,18 +43,37 @@ WebApp::WebApp() : ctx_(std::make_unique<render::CurrentContext>()), cache_(std:
 
 WebApp::~WebApp() = default;
 
-std::string WebApp::generate(const std::string& preset) {
+std::string WebApp::generate_start(const std::string& preset) {
     synth::GeneratorOptions o;
     if (!synth::apply_preset(preset, o)) return fmt::format("unknown preset '{}'", preset);
-    o.threads = 1;  // a page without SharedArrayBuffer has one thread
-    const auto t0 = Clock::now();
+    o.threads = 1;
     try {
-        Genome g = synth::generate(o);
-        install(std::move(g), "built-in genome (" + preset + ")", {fmt::format("generated in {:.0f} ms", ms_since(t0))});
+        job_started_ = Clock::now();
+        job_ = std::make_unique<synth::GenerationJob>(o);
+        job_preset_ = preset;
     } catch (const std::exception& e) {
+        job_.reset();
         return e.what();
     }
     return "";
+}
+
+double WebApp::generate_step(double budget_ms) {
+    if (!job_) return -1;
+    try {
+        const auto t0 = Clock::now();
+        bool more = true;
+        while (more && ms_since(t0) < budget_ms) more = job_->step();
+        if (more) return std::min(job_->fraction(), 0.999);
+        Genome g = job_->finish();
+        job_.reset();
+        install(std::move(g), "built-in genome (" + job_preset_ + ")", {fmt::format("generated in {:.0f} ms", ms_since(job_started_))});
+        return 1;
+    } catch (const std::exception& e) {
+        job_.reset();
+        error_ = fmt::format("generating the genome: {}", e.what());
+        return -1;
+    }
 }
 
 std::string WebApp::open(std::span<const uint8_t> bytes, const std::string& name) {

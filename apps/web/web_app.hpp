@@ -21,6 +21,7 @@
 #include "core/frame/cache.hpp"
 #include "core/model/genome.hpp"
 #include "core/scale/params.hpp"
+#include "core/synth/generator.hpp"
 #include "render/gl_context.hpp"
 #include "render/renderer.hpp"
 
@@ -42,8 +43,13 @@ public:
     WebApp();  // the GL context must be current
     ~WebApp();
 
-    // The built-in genome of a generator preset ("human", "mini", ...); "" or the error.
-    std::string generate(const std::string& preset);
+    // The built-in genome of a generator preset ("human", "mini", ...), in
+    // steps so that the page stays responsive and shows the progress: start
+    // ("" or the error), then generate_step until it returns 1 (done; the
+    // genome is installed) or -1 (the error is in state's "error");
+    // otherwise the fraction done, 0..1, after about `budget_ms` of work.
+    std::string generate_start(const std::string& preset);
+    double generate_step(double budget_ms);
     // A user's file from bytes (every format the readers know); on an error
     // the current genome stays and the error is returned.
     std::string open(std::span<const uint8_t> bytes, const std::string& name);
@@ -142,6 +148,9 @@ private:
     app::Description hover_;
     std::string error_, status_, blank_;
     render::Image shot_;
+    std::unique_ptr<synth::GenerationJob> job_;
+    std::string job_preset_;
+    Clock::time_point job_started_;
     std::vector<app::ScriptStep> script_;
     std::vector<double> scale_history_;  // per drawn frame since the script's last mark
 };

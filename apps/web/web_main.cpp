@@ -47,7 +47,8 @@ EMSCRIPTEN_KEEPALIVE const char* st_init(const char* canvas_selector) {
     return hand("");
 }
 
-EMSCRIPTEN_KEEPALIVE const char* st_generate(const char* preset) { return hand(g_app->generate(preset)); }
+EMSCRIPTEN_KEEPALIVE const char* st_generate_start(const char* preset) { return hand(g_app->generate_start(preset)); }
+EMSCRIPTEN_KEEPALIVE double st_generate_step(double budget_ms) { return g_app->generate_step(budget_ms); }
 
 // Opens a file's bytes (malloc'd by the caller, freed here).
 EMSCRIPTEN_KEEPALIVE const char* st_open(uint8_t* bytes, int size, const char* name) {

@@ -219,16 +219,41 @@ struct ChromPlan {
 
 }  // namespace
 
-Genome generate(const GeneratorOptions& o, const Progress& progress) {
+// The job's state: the plan of every chromosome, the territories, the
+// genome being filled (generate's locals, shared by its threads).
+struct GenerationJob::State {
+    GeneratorOptions o;
+    Progress progress;
+    int finest = 0;
+    uint64_t bp[kLevelCount] = {};
+    double rn = 0, v_elem = 0;
+    std::vector<ChromPlan> plan;
+    uint64_t total[kLevelCount] = {};
+    std::vector<TerritoryInput> tin;
+    std::vector<double> terr_r;
+    std::vector<Vec3> centre;
+    Genome g;
+    std::atomic<uint64_t> done{0};
+    std::atomic<size_t> next{0};
+    std::vector<size_t> order;
+    std::vector<Point3d> scratch;  // step()'s (one thread); generate's threads have their own
+    void fill(size_t t, std::vector<Point3d>& pts);
+};
+
+GenerationJob::GenerationJob(const GeneratorOptions& opts, Progress prog) : s_(std::make_unique<State>()) {
+    State& S = *s_;
+    S.o = opts;
+    S.progress = std::move(prog);
+    const GeneratorOptions& o = S.o;
     if (o.bp_per_nucleosome == 0 || o.nucleosomes_per_fiber == 0 || o.fibers_per_locus == 0)
         throw std::invalid_argument("generator: element sizes must be positive");
     if (!(o.length_scale > 0) || !(o.nucleus_diameter_nm > 0) || !(o.territory_fill > 0))
         throw std::invalid_argument("generator: scale, diameter and fill must be positive");
-    const int finest = static_cast<int>(o.finest);
+    const int finest = S.finest = static_cast<int>(o.finest);
     if (finest < 1) throw std::invalid_argument("generator: the finest level must be locus or finer");
 
     // Base pairs per element of each level.
-    uint64_t bp[kLevelCount];
+    uint64_t* bp = S.bp;
     bp[3] = o.bp_per_nucleosome;
     bp[2] = bp[3] * o.nucleosomes_per_fiber;
     bp[1] = bp[2] * o.fibers_per_locus;
@@ -263,16 +288,16 @@ Genome generate(const GeneratorOptions& o, const Progress& progress) {
     // (one chromosome) keeps the density of a full nucleus.
     uint64_t total_full = 0;
     for (const auto& p : all) total_full += p.count[finest];
-    const double rn = 0.5 * o.nucleus_diameter_nm;
+    const double rn = S.rn = 0.5 * o.nucleus_diameter_nm;
     const double v_nucleus = 4.0 / 3.0 * M_PI * rn * rn * rn;
-    const double v_elem = o.territory_fill * v_nucleus / static_cast<double>(total_full);
+    const double v_elem = S.v_elem = o.territory_fill * v_nucleus / static_cast<double>(total_full);
 
-    std::vector<ChromPlan> plan;
+    std::vector<ChromPlan>& plan = S.plan;
     for (const auto& p : all)
         if (o.only.empty() || std::find(o.only.begin(), o.only.end(), p.spec.name) != o.only.end())
             plan.push_back(p);
     if (plan.empty()) throw std::invalid_argument("generator: no chromosome selected");
-    uint64_t total[kLevelCount] = {};
+    uint64_t* total = S.total;
     for (auto& p : plan)
         for (int k = 0; k <= finest; ++k) {
             p.offset[k] = total[k];
@@ -285,8 +310,8 @@ Genome generate(const GeneratorOptions& o, const Progress& progress) {
     for (const auto& p : plan) density.push_back(p.spec.gene_density);
     std::vector<double> sorted = density;
     std::sort(sorted.begin(), sorted.end(), std::greater<>());
-    std::vector<TerritoryInput> tin;
-    std::vector<double> terr_r;
+    std::vector<TerritoryInput>& tin = S.tin;
+    std::vector<double>& terr_r = S.terr_r;
     for (size_t i = 0; i < plan.size(); ++i) {
         const double r = std::cbrt(3.0 * static_cast<double>(plan[i].count[finest]) * v_elem / (4 * M_PI));
         const auto rank = static_cast<double>(std::lower_bound(sorted.begin(), sorted.end(), density[i],
@@ -295,9 +320,9 @@ Genome generate(const GeneratorOptions& o, const Progress& progress) {
         tin.push_back({r * kTerritoryMargin, plan.size() > 1 ? rank / static_cast<double>(plan.size() - 1) : 0.0});
         terr_r.push_back(r);
     }
-    const std::vector<Vec3> centre = place_territories(tin, rn, o.seed);
+    S.centre = place_territories(tin, rn, o.seed);
 
-    Genome g;
+    Genome& g = S.g;
     g.assembly = "hg38";
     g.level_count = finest + 1;
     for (int k = 0; k <= finest; ++k) {
@@ -318,110 +343,141 @@ Genome generate(const GeneratorOptions& o, const Progress& progress) {
         g.levels[0].end[c] = p.length;
     }
 
-    std::atomic<uint64_t> done{0};
-    std::atomic<size_t> next{0};
-    std::vector<size_t> order(plan.size());
+    std::vector<size_t>& order = S.order;
+    order.resize(plan.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::sort(order.begin(), order.end(),
               [&](size_t a, size_t b) { return plan[a].count[finest] > plan[b].count[finest]; });
+}
 
+// One chromosome of the plan (order[t]): its finest level along the
+// fractal globule, then the coarser levels as centroids.
+void GenerationJob::State::fill(size_t t, std::vector<Point3d>& pts) {
+    const size_t c = order[t];
+    const ChromPlan& p = plan[c];
+    Rng rng(o.seed * 0x9E3779B97F4A7C15ull + c * 7919 + 1);
+    const Mat3 rot = random_rotation(rng);
+    const Warp warp(rng);
+    const double radius = terr_r[c];
+    const double spacing = std::cbrt(v_elem);
+    const double jitter = 0.2 * spacing / radius;
+    const uint64_t n = p.count[finest];
+    const ChainNoise mix(rng, n, static_cast<double>(bp[finest]), v_elem, radius);
+    const double flat = flattening(tin[c].radial_rank);
+    double ux = centre[c].x, uy = centre[c].y, uz = centre[c].z;
+    if (const double cn = std::sqrt(ux * ux + uy * uy + uz * uz); cn > 0) {
+        ux /= cn;
+        uy /= cn;
+        uz /= cn;
+    } else {
+        ux = 1;
+        uy = uz = 0;
+    }
+    pts.resize(n);
+    hilbert_fill(n, pts.data());
+    Level& fl = g.levels[finest];
+    const uint64_t chunk = 1u << 16;
+    for (uint64_t i = 0; i < n; ++i) {
+        double x = 2 * pts[i].x - 1, y = 2 * pts[i].y - 1, z = 2 * pts[i].z - 1;
+        cube_to_ball(x, y, z);
+        warp.apply(x, y, z);
+        mix.apply(i, x, y, z);
+        x += rng.uniform(-jitter, jitter);
+        y += rng.uniform(-jitter, jitter);
+        z += rng.uniform(-jitter, jitter);
+        double wx = rot.m[0][0] * x + rot.m[0][1] * y + rot.m[0][2] * z;
+        double wy = rot.m[1][0] * x + rot.m[1][1] * y + rot.m[1][2] * z;
+        double wz = rot.m[2][0] * x + rot.m[2][1] * y + rot.m[2][2] * z;
+        // Flatten toward the outer surface: radial coordinate a -> q a + (1 - q).
+        const double shift = (1 - flat) * (1 - (wx * ux + wy * uy + wz * uz));
+        wx += shift * ux;
+        wy += shift * uy;
+        wz += shift * uz;
+        const uint64_t gi = p.offset[finest] + i;
+        double px = centre[c].x + radius * wx, py = centre[c].y + radius * wy, pz = centre[c].z + radius * wz;
+        // Keep every sphere inside the nucleus.
+        const double pr = std::sqrt(px * px + py * py + pz * pz), room = rn - fl.uniform_radius;
+        if (pr > room) {
+            px *= room / pr;
+            py *= room / pr;
+            pz *= room / pr;
+        }
+        fl.pos[gi] = {static_cast<float>(px), static_cast<float>(py), static_cast<float>(pz)};
+        if ((i + 1) % chunk == 0) {
+            done += chunk;
+            if (progress) progress(done.load(), total[finest]);
+        }
+    }
+    done += n % chunk;
+    if (progress) progress(done.load(), total[finest]);
+    if (finest == static_cast<int>(LevelId::Nucleosome) && static_cast<double>(bp[3]) > kCoreBp)
+        bound_linker_steps(&fl.pos[p.offset[finest]], n, (static_cast<double>(bp[3]) - kCoreBp) * kBpRiseNm);
+    // Ranges and parents of every level of this chromosome.
+    for (int k = 1; k <= finest; ++k) {
+        Level& lv = g.levels[k];
+        for (uint64_t i = 0; i < p.count[k]; ++i) {
+            const uint64_t gi = p.offset[k] + i;
+            lv.start[gi] = static_cast<uint32_t>(i * bp[k]);
+            lv.parent[gi] = static_cast<uint32_t>(
+                p.offset[k - 1] + (k == 1 ? 0 : i * bp[k] / bp[k - 1]));
+        }
+    }
+    // Coarser elements: the centroid of the finest elements they cover,
+    // and the radius of the ball with their radius of gyration
+    // (Rg^2 = 3/5 R^2), at least the size their volume share gives.
+    for (int k = finest - 1; k >= 0; --k) {
+        Level& lv = g.levels[k];
+        const uint64_t per = k == 0 ? n : bp[k] / bp[finest];
+        for (uint64_t i = 0; i < p.count[k]; ++i) {
+            const uint64_t b = i * per, e = std::min<uint64_t>(n, b + per);
+            double sx = 0, sy = 0, sz = 0, s2 = 0;
+            for (uint64_t j = b; j < e; ++j) {
+                const Vec3 q = fl.pos[p.offset[finest] + j];
+                sx += q.x;
+                sy += q.y;
+                sz += q.z;
+                s2 += double{q.x} * q.x + double{q.y} * q.y + double{q.z} * q.z;
+            }
+            const double inv = 1.0 / static_cast<double>(e - b);
+            const double mx = sx * inv, my = sy * inv, mz = sz * inv;
+            const double rg2 = std::max(0.0, s2 * inv - (mx * mx + my * my + mz * mz));
+            const uint64_t gi = p.offset[k] + i;
+            lv.pos[gi] = {static_cast<float>(mx), static_cast<float>(my), static_cast<float>(mz)};
+            lv.radius[gi] = static_cast<float>(std::max(std::sqrt(rg2 * 5.0 / 3.0), double{lv.uniform_radius}));
+        }
+    }
+}
+
+GenerationJob::~GenerationJob() = default;
+
+size_t GenerationJob::chromosomes() const { return s_->order.size(); }
+
+bool GenerationJob::step() {
+    const size_t t = s_->next.fetch_add(1);
+    if (t >= s_->order.size()) return false;
+    s_->fill(t, s_->scratch);
+    if (t + 1 == s_->order.size()) s_->scratch = {};
+    return true;
+}
+
+double GenerationJob::fraction() const {
+    const uint64_t all = s_->total[s_->finest];
+    return all ? static_cast<double>(s_->done.load()) / static_cast<double>(all) : 1.0;
+}
+
+Genome GenerationJob::finish() {
+    Genome& g = s_->g;
+    if (auto err = finish_levels(g); !err.empty()) throw std::logic_error("generator: " + err);
+    compute_bounds(g);
+    return std::move(g);
+}
+
+Genome generate(const GeneratorOptions& o, const Progress& progress) {
+    GenerationJob job(o, progress);
+    GenerationJob::State& S = *job.s_;
     auto work = [&] {
         std::vector<Point3d> pts;
-        for (size_t t; (t = next.fetch_add(1)) < order.size();) {
-            const size_t c = order[t];
-            const ChromPlan& p = plan[c];
-            Rng rng(o.seed * 0x9E3779B97F4A7C15ull + c * 7919 + 1);
-            const Mat3 rot = random_rotation(rng);
-            const Warp warp(rng);
-            const double radius = terr_r[c];
-            const double spacing = std::cbrt(v_elem);
-            const double jitter = 0.2 * spacing / radius;
-            const uint64_t n = p.count[finest];
-            const ChainNoise mix(rng, n, static_cast<double>(bp[finest]), v_elem, radius);
-            const double flat = flattening(tin[c].radial_rank);
-            double ux = centre[c].x, uy = centre[c].y, uz = centre[c].z;
-            if (const double cn = std::sqrt(ux * ux + uy * uy + uz * uz); cn > 0) {
-                ux /= cn;
-                uy /= cn;
-                uz /= cn;
-            } else {
-                ux = 1;
-                uy = uz = 0;
-            }
-            pts.resize(n);
-            hilbert_fill(n, pts.data());
-            Level& fl = g.levels[finest];
-            const uint64_t chunk = 1u << 16;
-            for (uint64_t i = 0; i < n; ++i) {
-                double x = 2 * pts[i].x - 1, y = 2 * pts[i].y - 1, z = 2 * pts[i].z - 1;
-                cube_to_ball(x, y, z);
-                warp.apply(x, y, z);
-                mix.apply(i, x, y, z);
-                x += rng.uniform(-jitter, jitter);
-                y += rng.uniform(-jitter, jitter);
-                z += rng.uniform(-jitter, jitter);
-                double wx = rot.m[0][0] * x + rot.m[0][1] * y + rot.m[0][2] * z;
-                double wy = rot.m[1][0] * x + rot.m[1][1] * y + rot.m[1][2] * z;
-                double wz = rot.m[2][0] * x + rot.m[2][1] * y + rot.m[2][2] * z;
-                // Flatten toward the outer surface: radial coordinate a -> q a + (1 - q).
-                const double shift = (1 - flat) * (1 - (wx * ux + wy * uy + wz * uz));
-                wx += shift * ux;
-                wy += shift * uy;
-                wz += shift * uz;
-                const uint64_t gi = p.offset[finest] + i;
-                double px = centre[c].x + radius * wx, py = centre[c].y + radius * wy, pz = centre[c].z + radius * wz;
-                // Keep every sphere inside the nucleus.
-                const double pr = std::sqrt(px * px + py * py + pz * pz), room = rn - fl.uniform_radius;
-                if (pr > room) {
-                    px *= room / pr;
-                    py *= room / pr;
-                    pz *= room / pr;
-                }
-                fl.pos[gi] = {static_cast<float>(px), static_cast<float>(py), static_cast<float>(pz)};
-                if ((i + 1) % chunk == 0) {
-                    done += chunk;
-                    if (progress) progress(done.load(), total[finest]);
-                }
-            }
-            done += n % chunk;
-            if (progress) progress(done.load(), total[finest]);
-            if (finest == static_cast<int>(LevelId::Nucleosome) && static_cast<double>(bp[3]) > kCoreBp)
-                bound_linker_steps(&fl.pos[p.offset[finest]], n, (static_cast<double>(bp[3]) - kCoreBp) * kBpRiseNm);
-            // Ranges and parents of every level of this chromosome.
-            for (int k = 1; k <= finest; ++k) {
-                Level& lv = g.levels[k];
-                for (uint64_t i = 0; i < p.count[k]; ++i) {
-                    const uint64_t gi = p.offset[k] + i;
-                    lv.start[gi] = static_cast<uint32_t>(i * bp[k]);
-                    lv.parent[gi] = static_cast<uint32_t>(
-                        p.offset[k - 1] + (k == 1 ? 0 : i * bp[k] / bp[k - 1]));
-                }
-            }
-            // Coarser elements: the centroid of the finest elements they cover,
-            // and the radius of the ball with their radius of gyration
-            // (Rg^2 = 3/5 R^2), at least the size their volume share gives.
-            for (int k = finest - 1; k >= 0; --k) {
-                Level& lv = g.levels[k];
-                const uint64_t per = k == 0 ? n : bp[k] / bp[finest];
-                for (uint64_t i = 0; i < p.count[k]; ++i) {
-                    const uint64_t b = i * per, e = std::min<uint64_t>(n, b + per);
-                    double sx = 0, sy = 0, sz = 0, s2 = 0;
-                    for (uint64_t j = b; j < e; ++j) {
-                        const Vec3 q = fl.pos[p.offset[finest] + j];
-                        sx += q.x;
-                        sy += q.y;
-                        sz += q.z;
-                        s2 += double{q.x} * q.x + double{q.y} * q.y + double{q.z} * q.z;
-                    }
-                    const double inv = 1.0 / static_cast<double>(e - b);
-                    const double mx = sx * inv, my = sy * inv, mz = sz * inv;
-                    const double rg2 = std::max(0.0, s2 * inv - (mx * mx + my * my + mz * mz));
-                    const uint64_t gi = p.offset[k] + i;
-                    lv.pos[gi] = {static_cast<float>(mx), static_cast<float>(my), static_cast<float>(mz)};
-                    lv.radius[gi] = static_cast<float>(std::max(std::sqrt(rg2 * 5.0 / 3.0), double{lv.uniform_radius}));
-                }
-            }
-        }
+        for (size_t t; (t = S.next.fetch_add(1)) < S.order.size();) S.fill(t, pts);
     };
     const int threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
     std::vector<std::thread> pool;
@@ -429,9 +485,7 @@ Genome generate(const GeneratorOptions& o, const Progress& progress) {
     work();
     for (auto& t : pool) t.join();
 
-    if (auto err = finish_levels(g); !err.empty()) throw std::logic_error("generator: " + err);
-    compute_bounds(g);
-    return g;
+    return job.finish();
 }
 
 }  // namespace st::synth

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,28 @@ std::vector<ChromosomeSpec> hg38_chromosomes();
 // progress(done, total) is called from the generating threads, often.
 using Progress = std::function<void(uint64_t done, uint64_t total)>;
 Genome generate(const GeneratorOptions& o, const Progress& progress = {});
+
+// generate() in steps, for a caller with one thread that must stay
+// responsive (the browser page): the constructor plans the karyotype and
+// places the territories, each step() fills one chromosome (largest first;
+// false when none is left), finish() completes the levels. The genome is the
+// one generate() makes with the same options, whatever the threads.
+class GenerationJob {
+public:
+    explicit GenerationJob(const GeneratorOptions& o, Progress progress = {});
+    ~GenerationJob();
+    GenerationJob(const GenerationJob&) = delete;
+    GenerationJob& operator=(const GenerationJob&) = delete;
+    bool step();
+    size_t chromosomes() const;
+    double fraction() const;  // of the finest level's elements placed, 0..1
+    Genome finish();
+
+private:
+    struct State;
+    std::unique_ptr<State> s_;
+    friend Genome generate(const GeneratorOptions& o, const Progress& progress);
+};
 
 // A stable text key for the options (cache file names).
 std::string options_key(const GeneratorOptions& o);

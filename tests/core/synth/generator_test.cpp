@@ -192,6 +192,36 @@ TEST(Generator, SameGenomeForAnyThreadCount) {
     }
 }
 
+TEST(Generator, InStepsTheSameGenomeAsGenerate) {
+    // The browser page makes the genome one chromosome per step.
+    GeneratorOptions o;
+    ASSERT_TRUE(synth::apply_preset("mini", o));
+    o.threads = 2;
+    const Genome a = synth::generate(o);
+    synth::GenerationJob job(o);
+    EXPECT_EQ(job.chromosomes(), a.chromosomes.size());
+    EXPECT_EQ(job.fraction(), 0.0);
+    size_t steps = 0;
+    double last = 0;
+    while (job.step()) {
+        ++steps;
+        EXPECT_GT(job.fraction(), last);  // progress after every chromosome
+        last = job.fraction();
+    }
+    EXPECT_EQ(steps, a.chromosomes.size());
+    EXPECT_DOUBLE_EQ(job.fraction(), 1.0);
+    const Genome b = job.finish();
+    ASSERT_EQ(a.level_count, b.level_count);
+    for (int k = 0; k < a.level_count; ++k) {
+        ASSERT_EQ(a.levels[k].pos.size(), b.levels[k].pos.size());
+        EXPECT_EQ(0, std::memcmp(a.levels[k].pos.data(), b.levels[k].pos.data(), a.levels[k].pos.size() * sizeof(Vec3)));
+        EXPECT_TRUE(std::equal(a.levels[k].start.begin(), a.levels[k].start.end(), b.levels[k].start.begin()));
+        EXPECT_TRUE(std::equal(a.levels[k].parent.begin(), a.levels[k].parent.end(), b.levels[k].parent.begin()));
+        EXPECT_TRUE(std::equal(a.levels[k].radius.begin(), a.levels[k].radius.end(), b.levels[k].radius.begin()));
+        EXPECT_TRUE(std::equal(a.bounds[k].radius.begin(), a.bounds[k].radius.end(), b.bounds[k].radius.begin()));
+    }
+}
+
 TEST(Generator, ContactProbabilityFallsAsInverseGenomicDistance) {
     // Hi-C of real nuclei (and the fractal globule): P(s) ~ s^-1 for 0.5-7 Mb.
     const Genome& g = coarse();
