@@ -52,6 +52,9 @@ function setLoading(text) {
   if (text) $('loadtext').textContent = text;
 }
 
+// Back to the browser for a moment (a task: no timer clamp, not paused in a
+// hidden tab as animation frames are); it paints between tasks when a frame is due.
+const yieldTask = () => new Promise((r) => { const c = new MessageChannel(); c.port1.onmessage = () => r(); c.port2.postMessage(0); });
 const nextPaint = () => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
 
 async function stStart() {
@@ -95,12 +98,12 @@ async function makeGenome(preset) {
   let e = ST.generate_start(preset);
   if (!e) {
     for (;;) {
-      const f = ST.generate_step(80);
+      const f = ST.generate_step(100);
       if (f >= 1) break;
       if (f < 0) { e = JSON.parse(ST.state()).error || 'the genome could not be made'; break; }
       bar.value = f;
       $('loadtext').textContent = `Making the built-in genome (${preset}) in the page: ${(100 * f).toFixed(0)}%`;
-      await new Promise((r) => (document.hidden ? setTimeout(r, 0) : requestAnimationFrame(() => r())));  // rAF waits while the tab is hidden
+      await yieldTask();
     }
   }
   test.generateMs = performance.now() - t;
