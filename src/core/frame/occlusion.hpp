@@ -20,7 +20,7 @@ namespace st::frame {
 
 struct OcclusionParams {
     int cell_px = 2;               // side of a cell of the occlusion grid, pixels
-    size_t max_spheres = 400000;   // a layer with more is drawn whole (the test would cost more than it saves)
+    size_t max_spheres = 4000000;  // a layer with more is drawn whole (a bound on the frame layer's time, about 140 ns a sphere)
     float max_sphere_px = 128;     // runs whose spheres may be larger on screen are drawn whole (quads); they still occlude
     double min_overdraw = 3;       // silhouettes' area over the layer's screen area under which culling does not pay
 };
