@@ -147,19 +147,19 @@ function fitCanvas() {
 
 function wireInput() {
   const c = $('view');
+  // CSS pixels: the module converts them with the ratio st_resize was given.
   const pos = (e) => { const r = c.getBoundingClientRect(); return [e.clientX - r.left, e.clientY - r.top]; };
-  const dpr = () => window.devicePixelRatio || 1;
   c.addEventListener('pointerdown', (e) => {
     c.setPointerCapture(e.pointerId); c.focus();
-    const [x, y] = pos(e); ST.mouse_button(e.button, 1, x * dpr(), y * dpr());
+    const [x, y] = pos(e); ST.mouse_button(e.button, 1, x, y);
     c.classList.add('dragging'); e.preventDefault();
   });
   c.addEventListener('pointerup', (e) => {
-    const [x, y] = pos(e); ST.mouse_button(e.button, 0, x * dpr(), y * dpr());
+    const [x, y] = pos(e); ST.mouse_button(e.button, 0, x, y);
     c.classList.remove('dragging');
   });
   c.addEventListener('pointermove', (e) => {
-    const [x, y] = pos(e); ST.mouse_move(x * dpr(), y * dpr());
+    const [x, y] = pos(e); ST.mouse_move(x, y);
     moveTooltip(x, y);
   });
   c.addEventListener('pointerleave', () => { ST.mouse_leave(); $('tooltip').style.display = 'none'; });
@@ -371,12 +371,15 @@ function updatePanels() {
   if (!s.moving) scheduleHash(s);
 }
 
+let hashKey = '';
 function scheduleHash(s) {
+  const focus = s.focus.bp >= 0 ? `${s.focus.chromosome}${s.focus.copy ? '#' + s.focus.copy : ''}:${s.focus.bp}` : s.focus.chromosome;
+  const key = `${focus}|${s.scale.toFixed(2)}|${s.offset.toFixed(2)}`;
+  if (key === hashKey) return;
+  hashKey = key;
   clearTimeout(hashTimer);
   hashTimer = setTimeout(() => {
-    const h = parseHash();
-    const focus = s.focus.bp >= 0 ? `${s.focus.chromosome}${s.focus.copy ? '#' + s.focus.copy : ''}:${s.focus.bp}` : s.focus.chromosome;
-    const next = { ...h, focus, scale: s.scale.toFixed(2), offset: s.offset.toFixed(2) };
+    const next = { ...parseHash(), focus, scale: s.scale.toFixed(2), offset: s.offset.toFixed(2) };
     delete next.script;
     const text = '#' + Object.entries(next).map(([k, v]) => `${encodeURIComponent(k)}=${encodeURIComponent(v)}`).join('&');
     if (text !== location.hash) history.replaceState(null, '', text);
@@ -442,13 +445,14 @@ async function runScript(text, name) {
         await sleep(30);
       }
     }
-    if (r.kind === 'drag') {
-      ST.mouse_move(r.x0, r.y0); ST.mouse_button(r.button, 1, r.x0, r.y0);
+    if (r.kind === 'drag') {  // window (device) pixels, as the viewer's scripts give them
+      const d = window.devicePixelRatio || 1;
+      ST.mouse_move(r.x0 / d, r.y0 / d); ST.mouse_button(r.button, 1, r.x0 / d, r.y0 / d);
       for (let k = 1; k <= r.steps; ++k) {
         await nextPaint();
-        ST.mouse_move(r.x0 + (r.x1 - r.x0) * k / r.steps, r.y0 + (r.y1 - r.y0) * k / r.steps);
+        ST.mouse_move((r.x0 + (r.x1 - r.x0) * k / r.steps) / d, (r.y0 + (r.y1 - r.y0) * k / r.steps) / d);
       }
-      ST.mouse_button(r.button, 0, r.x1, r.y1);
+      ST.mouse_button(r.button, 0, r.x1 / d, r.y1 / d);
     }
     if (r.kind === 'screenshot') {
       const img = imageFrom(r.width > 0 ? ST.screenshot(r.width, r.height) : ST.read_canvas());

@@ -56,6 +56,10 @@ try {
   const script = readFileSync(join(root, 'tests/web/site/journey.txt'), 'utf8');
   const r = await page.eval(`scaletrotter.runScript(${JSON.stringify(script)}, 'journey.txt')`, 240000);
   check(r.ok, `journey.txt replayed${r.ok ? '' : ': ' + r.message}`);
+  // The address says where the view is (a link to share), once it is still.
+  await new Promise((res) => setTimeout(res, 900));
+  const hash = await page.eval('location.hash');
+  check(/focus=chr17%3A76\d{5}/.test(hash) && /scale=\d/.test(hash) && /offset=/.test(hash), `the URL gives the view: ${hash}`);
 
   // Pixel facts of the three screenshots, measured in the page.
   const facts = await page.eval(`(async () => {
