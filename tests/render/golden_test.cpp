@@ -42,6 +42,9 @@ struct Gl {
 };
 Gl& gl() {
     static Gl g;
+    // Current again after a test that made and dropped its own context
+    // (sweep_test.cpp, GlEs): the tests share one process under --gtest_filter.
+    g.context.make_current();
     return g;
 }
 render::Renderer& renderer() { return gl().renderer; }
