@@ -493,13 +493,7 @@ const render::Image& WebApp::read_canvas() {
 
 app::ViewState WebApp::view_state() const {
     app::ViewState v;
-    if (nav_ && genome_) {
-        v.scale = std::clamp(nav_->scale() + nav_->offset(), 0.0, static_cast<double>(scale::kSemanticCount - 1));
-        v.level = std::string(scale::info(static_cast<scale::Semantic>(std::min(static_cast<int>(v.scale), scale::kSemanticCount - 1))).name);
-        const auto spec = nav_->focus_spec(*genome_);
-        v.focus_chromosome = spec.chromosome;
-        v.focus_bp = spec.bp;
-    }
+    if (nav_ && genome_) app::set_view(v, *nav_, *genome_);
     v.genome = genome_name_;
     v.error = error_;
     v.scale_history = scale_history_;

@@ -1,5 +1,6 @@
 #include "core/app/script.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <sstream>
@@ -265,6 +266,14 @@ std::string check(const ScriptStep& s, const ViewState& v) {
     if (e == "no-error") return v.error.empty() ? "" : line + fmt::format("expected no error, found '{}'", v.error);
     if (e == "genome") return v.genome.find(s.args[0]) != std::string::npos ? "" : line + fmt::format("expected genome {}, found {}", s.args[0], v.genome);
     return line + "unknown expectation " + e;
+}
+
+void set_view(ViewState& v, const Navigator& nav, const Genome& g) {
+    v.scale = std::clamp(nav.scale() + nav.offset(), 0.0, static_cast<double>(scale::kSemanticCount - 1));
+    v.level = std::string(scale::info(static_cast<scale::Semantic>(std::min(static_cast<int>(v.scale), scale::kSemanticCount - 1))).name);
+    const auto spec = nav.focus_spec(g);
+    v.focus_chromosome = spec.chromosome;
+    v.focus_bp = spec.bp;
 }
 
 }  // namespace st::app

@@ -82,6 +82,11 @@ struct ViewState {
     size_t highlights = 0;            // highlight regions drawn
 };
 
+// The navigation part of the state, as every viewer reports it: the
+// scale (with the offset, within the journey), Table 1's name of its level,
+// the focus chromosome and position.
+void set_view(ViewState& v, const Navigator& nav, const Genome& g);
+
 // "" when the expectation holds, else what was expected and what was found.
 std::string check(const ScriptStep& expect, const ViewState& state);
 
