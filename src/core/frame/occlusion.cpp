@@ -16,11 +16,32 @@ struct Seen {
     float front = 0, back = 0;  // nearest and farthest view depth of any of its points, nm
     PixelRect rect;         // every pixel its silhouette can touch (empty: off screen)
     bool whole = false;     // reaches the eye's plane: never hidden, never an occluder
+    bool no_pixel = false;  // its silhouette's box holds no pixel centre: it draws nothing
 };
+
+// Whether no pixel centre lies inside a sphere's silhouette box along one
+// view axis: a (nm, off the axis), depth d, radius r, s the projection's
+// scale, n pixels. The test of impostor.glsl's point_sprite, in double and
+// with a margin, so that what it drops the GPU would not draw either.
+bool misses_pixel_centres(double a, double d, double r, double s, int n) {
+    constexpr double kMarginPx = 0.01;
+    const double t2 = a * a + d * d - r * r;
+    if (t2 <= 0) return false;
+    const double t = std::sqrt(t2), den0 = d * t + r * a, den1 = d * t - r * a;
+    if (den0 <= 0 || den1 <= 0) return false;
+    const double lo = (a * t - r * d) / den0 * s, hi = (a * t + r * d) / den1 * s;
+    const double lo_px = (lo * 0.5 + 0.5) * n - 0.5, hi_px = (hi * 0.5 + 0.5) * n - 0.5;
+    return std::floor(hi_px + kMarginPx) < std::ceil(lo_px - kMarginPx);
+}
 
 class Projector {
 public:
-    explicit Projector(const View& v) : v_(v), frustum_(v), f_(v.tan_half_y > 0 ? 0.5 * v.height / v.tan_half_y : 0) {
+    // grid: the view the grid is laid out in; drawn: the frame's (the same
+    // camera, perhaps fewer pixels), whose pixel centres no_pixel is about.
+    Projector(const View& grid, const View& drawn)
+        : v_(grid), drawn_w_(drawn.width), drawn_h_(drawn.height), frustum_(grid),
+          f_(grid.tan_half_y > 0 ? 0.5 * grid.height / grid.tan_half_y : 0) {
+        const View& v = grid;
         for (int i = 0; i < 3; ++i)
             for (int j = 0; j < 3; ++j) rot_[i * 3 + j] = v.view[static_cast<size_t>(j * 4 + i)];
     }
@@ -38,6 +59,8 @@ public:
             return out;
         }
         frustum_.extend_view(out.rect, x, y, d, r);
+        out.no_pixel = misses_pixel_centres(x, d, r, 1 / v_.tan_half_x, drawn_w_) ||
+                       misses_pixel_centres(y, d, r, 1 / v_.tan_half_y, drawn_h_);
         out.cx = static_cast<float>((x / (d * v_.tan_half_x) * 0.5 + 0.5) * v_.width);
         out.cy = static_cast<float>((0.5 - y / (d * v_.tan_half_y) * 0.5) * v_.height);
         // A full-size sphere (beyond the near fade) occludes: the cone of
@@ -63,6 +86,7 @@ public:
 
 private:
     const View& v_;
+    int drawn_w_, drawn_h_;
     Frustum frustum_;
     double f_;  // pixels per unit of tan off the view axis
     double rot_[9];
@@ -181,7 +205,13 @@ OcclusionStats cull_occluded(const View& v, Layer& l, const OcclusionParams& p) 
     }
     if (draws.empty() || count > p.max_spheres) return stats;
 
-    const Projector proj(v);
+    // A small frame (a motion frame) is tested on a finer grid of the same
+    // camera: what hides behind occluders does not depend on the pixels, and
+    // spheres of a pixel or two occlude nothing on a grid of their own size.
+    const int fine = std::max(1, (p.min_grid_width_px + v.width - 1) / v.width);
+    View gv = v;
+    gv.width = v.width * fine, gv.height = v.height * fine;
+    const Projector proj(gv, v);
     std::vector<std::vector<Seen>> seen(draws.size());
     double area = 0;
     for (size_t k = 0; k < draws.size(); ++k) {
@@ -197,10 +227,10 @@ OcclusionStats cull_occluded(const View& v, Layer& l, const OcclusionParams& p) 
                 area += static_cast<double>(seen[k].back().rect.area());
             }
     }
-    const double screen = l.screen ? static_cast<double>(l.screen->area()) : static_cast<double>(v.width) * v.height;
+    const double screen = (l.screen ? static_cast<double>(l.screen->area()) : static_cast<double>(v.width) * v.height) * fine * fine;
     if (screen <= 0 || area < p.min_overdraw * screen) return stats;
 
-    Grid grid(v.width, v.height, p.cell_px);
+    Grid grid(gv.width, gv.height, p.cell_px);
     for (const auto& s : seen)
         for (const Seen& x : s) grid.occlude(x);
     grid.finish();
@@ -218,7 +248,8 @@ OcclusionStats cull_occluded(const View& v, Layer& l, const OcclusionParams& p) 
             for (uint32_t i = r.begin; i < r.end; ++i, ++at) {
                 const Seen& x = seen[k][at];
                 if (x.rect.empty() && !x.whole) ++hidden;  // off screen
-                else if (!sprites && !sprite_sized(x, v, p.max_sphere_px)) large.push_back(i - d.block->range.begin);
+                else if (x.no_pixel) ++hidden;             // between pixel centres
+                else if (!sprites && !sprite_sized(x, gv, p.max_sphere_px * static_cast<float>(fine))) large.push_back(i - d.block->range.begin);
                 else if (grid.hidden(x)) ++hidden;
                 else keep.push_back(i - d.block->range.begin);
             }

@@ -23,6 +23,7 @@ struct OcclusionParams {
     size_t max_spheres = 4000000;  // a layer with more is drawn whole (a bound on the frame layer's time, about 140 ns a sphere)
     float max_sphere_px = 128;     // runs whose spheres may be larger on screen are drawn whole (quads); they still occlude
     double min_overdraw = 3;       // silhouettes' area over the layer's screen area under which culling does not pay
+    int min_grid_width_px = 1280;  // a narrower frame is tested on a grid a whole multiple as fine (its pixels' sizes)
 };
 
 struct OcclusionStats {

@@ -139,3 +139,32 @@ TEST(Occlusion, SparseOrLargeOrFadingDrawsAreLeftWhole) {
     fading.spheres[0].alpha = 0.5f;  // a screen door hides nothing
     EXPECT_EQ(frame::cull_occluded(v, fading).hidden, 0u);
 }
+
+TEST(Occlusion, SpheresOfAPixelAreCulledOnAFinerGridOfTheSameCamera) {
+    // A motion frame: 12,000 spheres of about 1.5 px at 160x90, 20 deep. On a grid of
+    // its own pixels none would occlude a cell; on the finer grid of the
+    // same camera (OcclusionParams::min_grid_width_px) most are hidden, and
+    // the nearest sphere at every pixel centre is kept.
+    const auto v = view_of(160, 90, 40, {0, 0, 0}, {0, 0, -1});
+    auto l = layer_of(cloud(12000, 12, 300, {0, 0, -2000}, 11, false));
+    frame::OcclusionParams own;
+    own.min_grid_width_px = 0;
+    EXPECT_LT(frame::cull_occluded(v, l, own).hidden, 1200u) << "its own grid: little hidden (only what falls between pixel centres)";
+    const auto stats = frame::cull_occluded(v, l);
+    EXPECT_GT(stats.hidden, 6000u);
+    expect_conservative(v, l);
+}
+
+TEST(Occlusion, SpheresBetweenPixelCentresAreDropped) {
+    // Spheres of a tenth of a pixel: most cover no pixel centre (they draw
+    // nothing) and are dropped; any that does and is in front is kept.
+    const auto v = view_of(160, 90, 40, {0, 0, 0}, {0, 0, -1});
+    auto l = layer_of(cloud(3000, 0.8f, 600, {0, 0, -2000}, 5, false));
+    l.spheres[0].run_largest_px = {1};
+    frame::OcclusionParams p;
+    p.min_overdraw = 0;  // sparse: culled only for the pixel centres
+    const auto stats = frame::cull_occluded(v, l, p);
+    EXPECT_GT(stats.hidden, 2500u);
+    EXPECT_LT(stats.hidden, 3000u);
+    expect_conservative(v, l);
+}
