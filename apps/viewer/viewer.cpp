@@ -281,6 +281,7 @@ void Viewer::render_view(bool full) {
     if (hover_target_) app::Navigator::highlight(p, *genome_, *hover_target_, kHoverHighlight);
     scale::ScaleParams q = params_;
     if (!full) q.atom_lod_px = std::max(q.atom_lod_px, kMotionAtomLodPx);  // motion: fewer atoms
+    if (!full) q.nucleotide_lod_px = std::max(q.nucleotide_lod_px, kMotionNucleotideLodPx);  // and fewer nucleotides
     frame_ = frame::build_frame(*genome_, p, q, assets_->get(), {w, h}, *cache_);
     blank_ = p.blank() ? fmt::format("{}: this genome has no data for this level (its finest level is {}){}",
                                      scale::info(p.level).name, level_name(genome_->finest()),

@@ -39,6 +39,7 @@ inline constexpr double kSettleSeconds = 0.15;
 inline constexpr double kMotionDivisors[] = {1, 1.5, 2, 3, 4, 6};
 inline constexpr double kMotionBudgetMs = 55;  // 15 frames per second with the panels and the swap
 inline constexpr double kMotionAtomLodPx = 3;  // motion frames: nucleosomes whose atoms are under 3 px drawn as nucleotides
+inline constexpr double kMotionNucleotideLodPx = 2;  // and those whose nucleotides are under 2 px with a third of them
 inline constexpr double kScriptIdleTimeout_s = 300;  // a wait-idle that never ends fails the script
 inline constexpr double kDefaultRadiusNm = 300;       // the neighbours tool's radius at start
 inline constexpr double kMaxRadiusNm = 3000;          // its slider's end

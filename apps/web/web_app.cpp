@@ -164,7 +164,7 @@ bool WebApp::tick() {
 // time of the calls; coarser when over the budget, finer when well under.
 void WebApp::adapt_motion(Clock::time_point now) {
     const double interval = std::chrono::duration<double, std::milli>(now - last_motion_).count();
-    const bool consecutive = last_motion_ != Clock::time_point{} && interval < 1000;
+    const bool consecutive = last_motion_ != Clock::time_point{};  // no full-quality frame since the last one
     last_motion_ = now;
     const double cost = consecutive ? std::max(frame_ms_, interval) : frame_ms_;
     const int last = static_cast<int>(std::size(kMotionDivisors)) - 1;
@@ -182,6 +182,7 @@ void WebApp::render_view(bool full) {
     if (hover_target_) app::Navigator::highlight(p, *genome_, *hover_target_, kHoverHighlight);
     scale::ScaleParams q = params_;
     if (!full) q.atom_lod_px = std::max(q.atom_lod_px, kMotionAtomLodPx);
+    if (!full) q.nucleotide_lod_px = std::max(q.nucleotide_lod_px, kMotionNucleotideLodPx);  // and fewer nucleotides
     frame_ = frame::build_frame(*genome_, p, q, assets_, {w, h}, *cache_);
     blank_ = p.blank() ? fmt::format("{}: this genome has no data for this level (its finest level is {})", scale::info(p.level).name,
                                      level_name(genome_->finest()))
@@ -192,7 +193,7 @@ void WebApp::render_view(bool full) {
     const auto stats = renderer_->draw(frame_);
     glFinish();
     frame_ms_ = ms_since(t0);
-    if (full) full_ms_ = frame_ms_;
+    if (full) full_ms_ = frame_ms_, last_motion_ = {};
     spheres_ = stats.spheres;
     frame_w_ = w;
     frame_h_ = h;

@@ -36,6 +36,7 @@ inline constexpr double kSettleSeconds = 0.15;
 inline constexpr double kMotionDivisors[] = {1, 1.5, 2, 3, 4, 6};
 inline constexpr double kMotionBudgetMs = 120;  // a page's goal: 5 frames per second or more with the browser's own work
 inline constexpr double kMotionAtomLodPx = 3;   // motion frames: nucleosomes whose atoms are under 3 px drawn as nucleotides
+inline constexpr double kMotionNucleotideLodPx = 2;  // and those whose nucleotides are under 2 px with a third of them
 inline constexpr float kHoverHighlight = 0.35f; // the next-focus highlight under the cursor
 
 class WebApp {

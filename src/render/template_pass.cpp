@@ -19,12 +19,17 @@ constexpr float kMinSpritePx = 8;  // a smaller GL limit: quads only
 // the quad it saves: small quads take its fast small-triangle path. Atoms
 // gain at every size: their vertex stage fetches from a 12,000-sphere
 // table, six times per sphere with quads (measured, docs/BENCHMARKS.md).
+#ifdef __EMSCRIPTEN__
+constexpr float kNucleotideSpriteMinPx = 0;
+#else
 constexpr float kNucleotideSpriteMinPx = 6;
+#endif
 constexpr float kAtomSpriteMinPx = 0;
 
 // Tags that make the two tables' GPU cache keys from the template's key.
 constexpr uint64_t kNucleotideTableTag = 0x4e55434cull;  // "NUCL"
 constexpr uint64_t kAtomTableTag = 0x41544f4dull;        // "ATOM"
+constexpr uint64_t kCoarseTableTag = 0x434f5253ull;      // "CORS"
 
 // Items in blocks of kTableColumns (template.vert's kTableColumns): item i
 // is column i % kTableColumns of rows 2 * (i / kTableColumns) (xyz, radius)
@@ -82,10 +87,10 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
     for (const frame::TemplateDraw& d : l.templates) {
         if (d.visible.empty()) continue;
         const frame::TemplateTables& tt = *d.tables;
-        const auto& items = d.atoms ? tt.atoms : tt.nucleotides;
+        const auto& items = tt.table(d.atoms, d.coarse);
         if (static_cast<GLint>((items.size() + kTableColumns - 1) / kTableColumns * 2) > max_texture_)
             throw GlError(fmt::format("template of {} spheres exceeds the texture size {}", items.size(), max_texture_));
-        const GLuint table = gpu.texture(frame::cache_key({tt.key, d.atoms ? kAtomTableTag : kNucleotideTableTag}), [&](size_t& bytes) { return table_texture(items, bytes); });
+        const GLuint table = gpu.texture(frame::cache_key({tt.key, d.atoms ? kAtomTableTag : d.coarse ? kCoarseTableTag : kNucleotideTableTag}), [&](size_t& bytes) { return table_texture(items, bytes); });
         const frame::StrandData& s = *d.strand;
         const auto nn = static_cast<int>(tt.nucleotide_count), ns = static_cast<int>(s.nucleosomes.size());
         const GLuint bases = gpu.texture(s.key, [&](size_t& bytes) {

@@ -116,6 +116,23 @@ std::vector<TemplateItem> histone_cores(const molecule::NucleosomeTemplate& t) {
     return out;
 }
 
+// The coarse table of tt's nucleotides (its coarse_count set): of each
+// strand, the middle nucleotide of every kCoarseStride, its radius grown to
+// their volume; then the histone cores as they are.
+std::vector<TemplateItem> coarse_nucleotides(TemplateTables& tt) {
+    std::vector<TemplateItem> out;
+    const float grow = std::cbrt(static_cast<float>(kCoarseStride));
+    for (const auto& [begin, end] : {std::pair{0u, tt.first_strand}, std::pair{tt.first_strand, tt.nucleotide_count}})
+        for (uint32_t i = begin; i < end; i += kCoarseStride) {
+            TemplateItem n = tt.nucleotides[std::min(end - 1, i + kCoarseStride / 2)];
+            n.r *= grow;
+            out.push_back(n);
+        }
+    tt.coarse_count = static_cast<uint32_t>(out.size());
+    out.insert(out.end(), tt.nucleotides.begin() + tt.nucleotide_count, tt.nucleotides.end());
+    return out;
+}
+
 TemplateTables make_tables(const molecule::NucleosomeTemplate& t, uint64_t key) {
     TemplateTables tt;
     tt.key = key;
@@ -137,7 +154,9 @@ TemplateTables make_tables(const molecule::NucleosomeTemplate& t, uint64_t key) 
     for (const auto& a : t.protein_atoms)
         tt.atoms.push_back({a.pos.x, a.pos.y, a.pos.z, a.radius, static_cast<float>(element_colour_index(a.element)),
                             -1.f - static_cast<float>(a.chain), 5.f, static_cast<float>(a.element)});
+    tt.coarse = coarse_nucleotides(tt);
     for (const auto& n : tt.nucleotides) tt.largest_nucleotide = std::max(tt.largest_nucleotide, n.r);
+    for (const auto& n : tt.coarse) tt.largest_coarse = std::max(tt.largest_coarse, n.r);
     for (const auto& a : tt.atoms) tt.largest_atom = std::max(tt.largest_atom, a.r);
     auto median_radius = [](const std::vector<TemplateItem>& items) {
         std::vector<float> r;
@@ -148,6 +167,7 @@ TemplateTables make_tables(const molecule::NucleosomeTemplate& t, uint64_t key) 
     };
     tt.median_nucleotide = median_radius(tt.nucleotides);
     tt.median_atom = median_radius(tt.atoms);
+    tt.median_coarse = median_radius(tt.coarse);
     return tt;
 }
 
@@ -283,8 +303,32 @@ plan::Camera onto_nucleotide(const Genome& g, const plan::RenderPlan& plan, cons
     return cam;
 }
 
+// The runs of linker spheres in view, each with a bound on its spheres'
+// size on screen (so that the renderer draws them as point sprites, one
+// vertex each, where they fit one), and the screen rectangle extended.
+std::vector<Range> linker_runs(const InstanceBlock& links, const Frustum& fr, std::vector<float>& largest_px, PixelRect& screen) {
+    std::vector<Range> runs;
+    for (uint32_t k = 0; k < links.items.size(); ++k) {
+        const SphereInstance& s = links.items[k];
+        if (!fr.intersects({s.x, s.y, s.z}, s.r)) continue;
+        fr.extend(screen, {s.x, s.y, s.z}, s.r);
+        const auto px = static_cast<float>(std::min(1e30, fr.largest_px({s.x, s.y, s.z}, s.r, s.r)));
+        const uint32_t id = links.range.begin + k;
+        if (!runs.empty() && runs.back().end == id) {
+            runs.back().end = id + 1;
+            largest_px.back() = std::max(largest_px.back(), px);
+        } else {
+            runs.push_back({id, id + 1});
+            largest_px.push_back(px);
+        }
+    }
+    return runs;
+}
+
+// A template layer; coarse_ok: its nucleotides may be drawn from the coarse
+// table (no layer's atoms are masked by them).
 void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::ScaleParams& p, const Colours& colours, const Assets& a,
-                        const Frustum& fr, uint64_t gk, FrameCache& cache, Layer& l, std::vector<PickEntry>& picks) {
+                        const Frustum& fr, uint64_t gk, FrameCache& cache, bool coarse_ok, Layer& l, std::vector<PickEntry>& picks) {
     if (pl.ranges.empty() || pl.ranges[0].size() == 0) return;
     const Range r = pl.ranges[0];
     const ElementColour colour = colours.of(LevelId::Nucleosome);
@@ -324,13 +368,20 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
     // Atoms under --atom-lod pixels on screen: their nucleosome is drawn from
     // the nucleotide table instead (one sphere per nucleotide, in the DNA's
     // averaged element colour; 300 spheres for 12,000), the suffix of the list.
-    size_t atoms_end = seen.size();
-    const auto lod_px = static_cast<float>(p.atom_lod_px);
-    if (d.atoms)
-        atoms_end = static_cast<size_t>(std::find_if(seen.begin(), seen.end(), [&](const Seen& v) { return v.typical < lod_px; }) - seen.begin());
+    // Nucleotides under --nucleotide-lod pixels: from the coarse table (a
+    // third of the spheres), the suffix of that.
+    auto first_under = [&](size_t from, double radius, double px) {
+        const double per_typical = radius / median;  // sizes on screen scale with the radius
+        return static_cast<size_t>(std::find_if(seen.begin() + static_cast<long>(from), seen.end(),
+                                                [&](const Seen& v) { return v.typical * per_typical < px; }) - seen.begin());
+    };
+    const size_t atoms_end = d.atoms ? first_under(0, tables->median_atom, p.atom_lod_px) : 0;
+    const size_t coarse_from = coarse_ok && p.nucleotide_lod_px > 0
+                                   ? first_under(atoms_end, tables->median_nucleotide, p.nucleotide_lod_px)
+                                   : seen.size();
     auto fill = [&](TemplateDraw& t, size_t from, size_t to) {
-        const double largest = t.atoms ? tables->largest_atom : tables->largest_nucleotide;
-        const double typical = t.atoms ? tables->median_atom : tables->median_nucleotide;
+        const double largest = t.atoms ? tables->largest_atom : t.coarse ? tables->largest_coarse : tables->largest_nucleotide;
+        const double typical = t.atoms ? tables->median_atom : t.coarse ? tables->median_coarse : tables->median_nucleotide;
         for (size_t k = from; k < to; ++k) {
             const uint32_t i = seen[k].i;
             NucleosomeInstance n{};
@@ -346,8 +397,8 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
         // a bound to the one after it where needed (still a bound).
         for (size_t k = t.largest_px.size(); k-- > 1;) t.largest_px[k - 1] = std::max(t.largest_px[k - 1], t.largest_px[k]);
     };
-    TemplateDraw lod = d;  // before d's instances: the same tables, strand, mask and fade
-    fill(d, 0, atoms_end);
+    const TemplateDraw proto = d;  // before d's instances: the same tables, strand, mask and fade
+    fill(d, 0, d.atoms ? atoms_end : coarse_from);
     PickEntry e;
     e.kind = PickEntry::Kind::TemplateItem;
     e.first_id = 0;
@@ -362,25 +413,32 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
     const uint32_t links_first = e.count;
     l.templates.push_back(std::move(d));
     uint32_t next_id = links_first + (pl.links ? static_cast<uint32_t>(strand->links.items.size()) : 0u);
-    if (atoms_end < seen.size()) {
-        lod.atoms = false;
-        lod.items = nucleotide_items;
-        lod.id_base = next_id;
-        fill(lod, atoms_end, seen.size());
-        PickEntry le = picks.back();
-        le.first_id = next_id;
-        le.items = lod.items;
-        le.count = r.size() * lod.items;
-        le.atoms = false;
-        picks.push_back(le);
-        next_id += le.count;
-        l.templates.push_back(std::move(lod));
-    }
+    // The stand-ins: ids after the first draw's and the linkers', picked as nucleotides.
+    auto add_stand_in = [&](bool coarse, size_t from, size_t to) {
+        if (from >= to) return;
+        TemplateDraw s = proto;
+        s.atoms = false;
+        s.coarse = coarse;
+        s.items = coarse ? static_cast<uint32_t>(tables->coarse_count + (histones ? tables->cores : 0)) : nucleotide_items;
+        s.id_base = next_id;
+        fill(s, from, to);
+        PickEntry se = e;
+        se.first_id = next_id;
+        se.items = s.items;
+        se.count = r.size() * s.items;
+        se.atoms = false;
+        se.coarse = coarse;
+        picks.push_back(se);
+        next_id += se.count;
+        l.templates.push_back(std::move(s));
+    };
+    if (proto.atoms) add_stand_in(false, atoms_end, coarse_from);
+    add_stand_in(true, coarse_from, seen.size());
     if (pl.links && !strand->links.items.empty()) {
         // Linker DNA: spheres after the template's ids, masked by the nucleosome they leave.
         SphereDraw s;
         s.block = std::shared_ptr<const InstanceBlock>(strand, &strand->links);
-        s.runs = {strand->links.range};
+        s.runs = linker_runs(strand->links, fr, s.run_largest_px, screen);
         s.id_base = links_first;
         s.mask = MaskId::Parent;
         s.alpha = pl.links_opacity;
@@ -396,8 +454,6 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
         le.tables = tables;
         picks.push_back(le);
         l.spheres.push_back(std::move(s));
-        for (const SphereInstance& k : strand->links.items)
-            if (fr.intersects({k.x, k.y, k.z}, k.r)) fr.extend(screen, {k.x, k.y, k.z}, k.r);
     }
     l.screen = screen;
 }
@@ -425,6 +481,14 @@ std::optional<TrackShown> track_shown(const Frame& f, const plan::RenderPlan& pl
         t.elements = b->bin.size();
     }
     return t;
+}
+
+// No later layer's atoms are masked by plan layer i's nucleotides (their mask
+// ids are those of the full nucleotide table).
+bool masks_no_atoms(const plan::RenderPlan& plan, size_t i) {
+    for (const plan::Layer& l : plan.layers)
+        if (l.mask_layer == static_cast<int>(i) && l.needs_template && l.source == scale::DataSource::Atom) return false;
+    return true;
 }
 
 }  // namespace
@@ -509,7 +573,7 @@ Frame build_frame(const Genome& g, const plan::RenderPlan& plan, const scale::Sc
             if (auto b = colours.bins_of(l.level)) l.track_lo = b->lo, l.track_hi = b->hi;
         if (pl.mask_layer >= 0 && pl.mask_layer < static_cast<int>(i)) l.masked_by = index_of[static_cast<size_t>(pl.mask_layer)];
         std::vector<PickEntry> picks;
-        if (pl.needs_template) add_template_layer(g, pl, params, colours, assets, frustum, gk, cache, l, picks);
+        if (pl.needs_template) add_template_layer(g, pl, params, colours, assets, frustum, gk, cache, masks_no_atoms(plan, i), l, picks);
         else {
             add_sphere_layer(g, pl, colours, frustum, gk, cache, l, picks);
             cull_occluded(f.view, l);

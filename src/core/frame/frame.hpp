@@ -93,6 +93,8 @@ struct TemplateItem {
     float base;          // the template's own base code (A0 C1 G2 T3 N4, protein 5)
     float atomic_number; // 0 for nucleotides
 };
+inline constexpr uint32_t kCoarseStride = 3;  // template nucleotides per sphere of the coarse table
+
 struct TemplateTables {
     uint64_t key = 0;
     // The template's nucleotides, then one sphere per histone chain (its
@@ -102,14 +104,24 @@ struct TemplateTables {
     uint32_t nucleotide_count = 0;    // of the template (the cores follow)
     uint32_t cores = 0;
     std::vector<TemplateItem> atoms;  // the DNA's atoms first, then the histones'
+    // A level of detail of the nucleotide table (motion frames' far
+    // nucleosomes, --nucleotide-lod): every kCoarseStride-th nucleotide of
+    // each strand, of the volume of the kCoarseStride it stands for, then
+    // the histone cores; `nucleotide` still names the template's nucleotide.
+    std::vector<TemplateItem> coarse;
+    uint32_t coarse_count = 0;        // coarse nucleotides (the cores follow)
     std::vector<uint8_t> nucleotide_strand;  // 0 or 1 per nucleotide
     uint32_t dna_atoms = 0;
     uint32_t first_strand = 0;  // nucleotides of the first DNA chain
     float radius = 0;           // of the sphere enclosing every atom
     float largest_nucleotide = 0, largest_atom = 0;  // radii of the largest sphere of each table, nm
     float median_nucleotide = 0, median_atom = 0;    // and of the median one
+    float largest_coarse = 0, median_coarse = 0;
+    const std::vector<TemplateItem>& table(bool atom_table, bool coarse_table) const {
+        return atom_table ? atoms : coarse_table ? coarse : nucleotides;
+    }
     size_t bytes() const {
-        return (nucleotides.size() + atoms.size()) * sizeof(TemplateItem) + nucleotide_strand.size() + sizeof(*this);
+        return (nucleotides.size() + atoms.size() + coarse.size()) * sizeof(TemplateItem) + nucleotide_strand.size() + sizeof(*this);
     }
 };
 
@@ -165,6 +177,7 @@ struct TemplateDraw {
     std::shared_ptr<const StrandData> strand;
     bool atoms = false;  // the atom table; false: the nucleotide table (a nucleotide layer, or an atom layer's far
                          // nucleosomes, whose atoms would be sub-pixel: their nucleotides stand in, in element colours)
+    bool coarse = false;  // with !atoms: the coarse nucleotide table (nucleotides under --nucleotide-lod pixels)
     uint32_t id_base = 0;  // id of item 0 of the scope's first nucleosome
     uint32_t items = 0;  // spheres per nucleosome (nucleotides [and cores], DNA atoms [and histone atoms])
     uint32_t parent_items = 0;  // atoms: spheres per nucleosome of the nucleotide layer they are masked by
@@ -259,6 +272,7 @@ struct PickEntry {
     Range nucleosomes;           // TemplateItem: id = (nucleosome - begin) * items + item
     uint32_t items = 0;
     bool atoms = false;
+    bool coarse = false;  // items index the coarse nucleotide table
     std::shared_ptr<const TemplateTables> tables;
     std::shared_ptr<const StrandData> strand;  // Linker: id - first_id indexes strand->links
 };

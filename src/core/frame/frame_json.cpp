@@ -42,7 +42,7 @@ json sphere_draw(const SphereDraw& d) {
 json template_draw(const TemplateDraw& d) {
     json nucs = json::array();
     for (const auto& v : d.visible) nucs.push_back(v.nucleosome);
-    return {{"items", d.atoms ? "atoms" : "nucleotides"}, {"spheres_per_nucleosome", d.items},
+    return {{"items", d.atoms ? "atoms" : d.coarse ? "coarse nucleotides" : "nucleotides"}, {"spheres_per_nucleosome", d.items},
             {"strand", range(d.strand->nucleosomes)}, {"mask_id", name(d.mask)},
             {"fade", {{"scope", range(d.fade.scope)}, {"ends", d.fade.ends}}},
             {"visible_nucleosomes", nucs}, {"instances", uint64_t{d.items} * d.visible.size()}};

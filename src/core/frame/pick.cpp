@@ -43,7 +43,7 @@ PickResult resolve_entry(const Genome& g, const PickEntry& e, uint32_t id, int l
             r.element = e.nucleosomes.begin + local / e.items;
             const uint32_t item = local % e.items;
             const TemplateTables& t = *e.tables;
-            const TemplateItem& it = e.atoms ? t.atoms[item] : t.nucleotides[item];
+            const TemplateItem& it = t.table(e.atoms, e.coarse)[item];
             r.what = e.atoms ? PickResult::What::Atom : PickResult::What::Nucleotide;
             if (e.atoms) {
                 r.atom = item;

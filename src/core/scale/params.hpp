@@ -38,6 +38,10 @@ struct ScaleParams {
     // smaller than this on screen (pixels) is drawn as its nucleotides in
     // the DNA's averaged element colour (its atoms would be sub-pixel).
     double atom_lod_px = 0.5;
+    // And at the nucleotide levels: a nucleosome whose median nucleotide is
+    // smaller than this (pixels) is drawn with a third of them, each of the
+    // volume of three (the viewers' motion frames; 0: every nucleotide).
+    double nucleotide_lod_px = 0;
     // Camera: vertical field of view; an orbit around the focus from its
     // clear line of sight (degrees about the vertical, and up).
     double fov_deg = 40, azimuth_deg = 0, elevation_deg = 0;

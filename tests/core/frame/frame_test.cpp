@@ -571,6 +571,86 @@ TEST(Frame, FarNucleosomesOfTheAtomLayerAreDrawnAsTheirNucleotides) {
     EXPECT_GT(m.b, 0.1f);
 }
 
+TEST(Frame, FarNucleosomesUnderTheNucleotideLodUseTheCoarseTable) {
+    // Nucleotides under --nucleotide-lod pixels (the viewers' motion frames):
+    // the nucleosome is drawn from the coarse table, a third of the
+    // nucleotides of each strand grown to their volume, then the histone
+    // cores; ids after the full draw's and the linkers', picked as the
+    // template nucleotide each stands for. Off by default: a full frame is
+    // unchanged.
+    Journey j;
+    const Genome& g = mini();
+    const frame::Frame full = j.at(4.0, {213, 120});
+    ASSERT_EQ(full.layers.back().templates.size(), 1u);
+    j.p.nucleotide_lod_px = 2;
+    const frame::Frame f = j.at(4.0, {213, 120});
+    const frame::Layer& l = f.layers.back();
+    ASSERT_EQ(l.templates.size(), 2u);
+    const frame::TemplateDraw &near = l.templates[0], &coarse = l.templates[1];
+    EXPECT_FALSE(near.coarse);
+    EXPECT_TRUE(coarse.coarse);
+    EXPECT_FALSE(coarse.atoms);
+    ASSERT_FALSE(coarse.visible.empty());
+    EXPECT_EQ(full.layers.back().templates[0].visible.size(), near.visible.size() + coarse.visible.size());
+    const auto& t = *coarse.tables;
+    EXPECT_EQ(t.coarse_count, (t.first_strand + 2) / 3 + (t.nucleotide_count - t.first_strand + 2) / 3);
+    EXPECT_EQ(coarse.items, t.coarse_count + t.cores);
+    EXPECT_LT(coarse.items * 2, near.items);
+    EXPECT_NEAR(t.median_coarse, t.median_nucleotide * std::cbrt(3.0), 0.05);
+    const frame::Frustum fr(f.view);
+    for (const auto& n : coarse.visible) EXPECT_LT(fr.axis_px({n.pos[0], n.pos[1], n.pos[2]}, t.median_nucleotide), 2);
+    for (const auto& n : near.visible) EXPECT_GE(fr.axis_px({n.pos[0], n.pos[1], n.pos[2]}, t.median_nucleotide), 2 * (1 - 1e-6));
+    EXPECT_GE(coarse.id_base, near.id_base + near.fade.scope.size() * near.items);
+    // Coarse item 4 of the first strand stands for its nucleotide 13 (the middle of 12-14).
+    const uint32_t nuc = coarse.visible.front().nucleosome;
+    const uint32_t id = coarse.id_base + (nuc - coarse.fade.scope.begin) * coarse.items + 4;
+    const PickResult p = frame::resolve_pick(g, f, ids_for(f, f.layers.size() - 1, id, 0));
+    EXPECT_EQ(p.what, PickResult::What::Nucleotide);
+    EXPECT_EQ(p.element, nuc);
+    EXPECT_EQ(p.nucleotide, 13u);
+    // Its last items are the histone cores.
+    const PickResult core = frame::resolve_pick(g, f, ids_for(f, f.layers.size() - 1, id - 4 + t.coarse_count, 0));
+    EXPECT_EQ(core.what, PickResult::What::HistoneCore);
+    // An atom layer masked by a nucleotide layer keeps that layer's full
+    // table (the atoms' mask ids are its nucleotides').
+    size_t masked = 0;
+    for (double s = 5.0; s <= 7.0; s += 0.1) {
+        const frame::Frame fs = j.at(s, {213, 120});
+        for (const frame::Layer& a : fs.layers)
+            if (!a.templates.empty() && a.templates[0].atoms && a.masked_by >= 0) {
+                ++masked;
+                for (const auto& d : fs.layers[static_cast<size_t>(a.masked_by)].templates) EXPECT_FALSE(d.coarse) << s;
+            }
+    }
+    EXPECT_GT(masked, 0u) << "some transition has atoms masked by nucleotides";
+}
+
+TEST(Frame, LinkerSpheresInViewAsRunsWithTheirSizeOnScreen) {
+    // Linker DNA: only the runs in view, each with a bound on its spheres'
+    // size on screen, so that the renderer draws them as point sprites.
+    Journey j;
+    const frame::Frame f = j.at(4.0, {320, 180});
+    const frame::SphereDraw* links = nullptr;
+    for (const auto& d : f.layers.back().spheres)
+        if (d.mask == frame::MaskId::Parent) links = &d;
+    ASSERT_NE(links, nullptr);
+    ASSERT_FALSE(links->runs.empty());
+    ASSERT_EQ(links->run_largest_px.size(), links->runs.size());
+    const frame::Frustum fr(f.view);
+    size_t in_view = 0;
+    for (const auto& s : links->block->items) in_view += fr.intersects({s.x, s.y, s.z}, s.r) ? 1 : 0;
+    size_t drawn = 0;
+    for (size_t k = 0; k < links->runs.size(); ++k)
+        for (uint32_t i = links->runs[k].begin; i < links->runs[k].end; ++i) {
+            const auto& s = links->block->items[i - links->block->range.begin];
+            EXPECT_TRUE(fr.intersects({s.x, s.y, s.z}, s.r));
+            EXPECT_LE(fr.largest_px({s.x, s.y, s.z}, s.r, s.r), links->run_largest_px[k] * 1.0001);
+            ++drawn;
+        }
+    EXPECT_EQ(drawn, in_view);
+    EXPECT_LT(drawn, links->block->items.size()) << "some linkers of the strand are out of view";
+}
+
 TEST(Frame, TemplateInstancesLargestOnScreenFirst) {
     // The renderer draws point sprites for spheres under its point-size limit
     // and quads for the rest, from a prefix of the instances: the frame lists
