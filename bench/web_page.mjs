@@ -41,24 +41,24 @@ try {
       const cx = 640, cy = 360;
       ST.mouse_move(cx, cy); ST.mouse_button(0, 1, cx, cy);
       const c0 = scaletrotter.state().frame.count, t0 = performance.now();
-      const ms = [], build = [];
+      const ms = [], build = [], spheres = [];
       let k = 0;
       while (performance.now() - t0 < ${seconds * 1000}) {
         await new Promise((r) => requestAnimationFrame(r));
         ++k; ST.mouse_move(cx + 200 * Math.sin(k / 20), cy + 60 * Math.cos(k / 25));
         const s = scaletrotter.state();
-        if (!s.frame.full) ms.push(s.frame.ms), build.push(s.frame.build_ms);
+        if (!s.frame.full) ms.push(s.frame.ms), build.push(s.frame.build_ms), spheres.push(s.frame.spheres);
       }
       const c1 = scaletrotter.state().frame.count, t1 = performance.now();
       const st = scaletrotter.state();
       ST.mouse_button(0, 0, cx, cy);
       const tr = performance.now(); await sleep(50); await idle();
       const settle = performance.now() - tr;
-      return { level: ${level}, name: st.level_name, fps: (c1 - c0) / ((t1 - t0) / 1000), motion_ms: ms, build_ms: build, size: [st.frame.width, st.frame.height], full, settle,
+      return { level: ${level}, name: st.level_name, fps: (c1 - c0) / ((t1 - t0) / 1000), motion_ms: ms, build_ms: build, spheres, size: [st.frame.width, st.frame.height], full, settle,
                heap_mb: HEAPU8_len() / 1048576 };
     })()`.replace('HEAPU8_len()', 'M.HEAPU8.length'), 120000);
     rows.push(r);
-    console.log(`level ${r.level} ${r.name.padEnd(18)} moving: ${r.fps.toFixed(1)} fps (calls ${median(r.motion_ms).toFixed(0)} ms of which frame layer ${median(r.build_ms).toFixed(0)} ms, last at ${r.size[0]}x${r.size[1]}); ` +
+    console.log(`level ${r.level} ${r.name.padEnd(18)} moving: ${r.fps.toFixed(1)} fps (calls ${median(r.motion_ms).toFixed(0)} ms of which frame layer ${median(r.build_ms).toFixed(0)} ms, last at ${r.size[0]}x${r.size[1]}, ${median(r.spheres)} spheres); ` +
       `still: full-quality frame ${r.full.toFixed(0)} ms, drawn ${r.settle.toFixed(0)} ms after the drag ended; heap ${r.heap_mb.toFixed(0)} MiB`);
   }
   const errors = [...page.consoleErrors, ...(await page.eval('scaletrotter.test.errors'))];
