@@ -264,7 +264,7 @@ void Viewer::frame_loop() {
 bool Viewer::moving() const {
     if (!nav_) return false;
     const double since = std::chrono::duration<double>(Clock::now() - last_input_).count();
-    return nav_->animating() || (input_ && input_->dragging()) || since < kSettleSeconds || slider_active_;
+    return nav_->animating() || (input_ && input_->dragging()) || since < app::kSettleSeconds || slider_active_;
 }
 
 bool Viewer::idle() const {
@@ -272,37 +272,26 @@ bool Viewer::idle() const {
 }
 
 void Viewer::render_view(bool full) {
-    const double div = full ? 1.0 : kMotionDivisors[motion_step_];
-    const int w = std::max(16, static_cast<int>(std::lround(fb_w_ / div)));
-    const int h = std::max(16, static_cast<int>(std::lround(fb_h_ / div)));
-    renderer_->resize({w, h});
+    const frame::Viewport size = motion_.size(fb_w_, fb_h_, full);
+    const int w = size.width, h = size.height;
+    renderer_->resize(size);
     const auto t0 = Clock::now();
     plan::RenderPlan p = nav_->plan(*genome_, params_);
     if (hover_target_) app::Navigator::highlight(p, *genome_, *hover_target_, kHoverHighlight);
-    scale::ScaleParams q = params_;
-    if (!full) q.atom_lod_px = std::max(q.atom_lod_px, kMotionAtomLodPx);  // motion: fewer atoms
-    if (!full) q.nucleotide_lod_px = std::max(q.nucleotide_lod_px, kMotionNucleotideLodPx);  // and fewer nucleotides
-    frame_ = frame::build_frame(*genome_, p, q, assets_->get(), {w, h}, *cache_);
+    frame_ = frame::build_frame(*genome_, p, motion_.params(params_, full), assets_->get(), size, *cache_);
     blank_ = p.blank() ? fmt::format("{}: this genome has no data for this level (its finest level is {}){}",
                                      scale::info(p.level).name, level_name(genome_->finest()),
                                      synth::can_fill(*genome_) ? "; generated detail is off (--no-generate)" : "")
                        : "";
     const auto t1 = Clock::now();
-    if (!full)
-        for (auto& l : frame_.layers) l.ao.enabled = false;  // motion: no SSAO
+    if (!full) app::MotionQuality::drop_ssao(frame_);
     const auto stats = renderer_->draw(frame_);
     glFinish();  // the frame time is the frame's, not the next swap's
     const auto t2 = Clock::now();
     build_ms_ = std::chrono::duration<double, std::milli>(t1 - t0).count();
     frame_ms_ = std::chrono::duration<double, std::milli>(t2 - t0).count();
     frame_times_.push_back(frame_ms_);
-    if (!full) {
-        // The next motion frame's resolution: coarser when this one was over
-        // the budget, finer when it was well under (fragment work follows the pixels).
-        const int last = static_cast<int>(std::size(kMotionDivisors)) - 1;
-        if (frame_ms_ > kMotionBudgetMs * 1.2 && motion_step_ < last) ++motion_step_;
-        else if (frame_ms_ < kMotionBudgetMs * 0.45 && motion_step_ > 0) --motion_step_;
-    }
+    if (!full) motion_.adapt(frame_ms_);  // the next motion frame's resolution (fragment work follows the pixels)
     if (frame_times_.size() > kFrameTimesKept) frame_times_.pop_front();
     spheres_ = stats.spheres;
     have_frame_ = true;

@@ -15,6 +15,7 @@
 #include "core/app/describe.hpp"
 #include "core/app/genes.hpp"
 #include "core/app/input.hpp"
+#include "core/app/motion.hpp"
 #include "core/app/navigator.hpp"
 #include "core/app/script.hpp"
 #include "core/frame/build_frame.hpp"
@@ -30,16 +31,8 @@ namespace st::viewer {
 
 using Clock = std::chrono::steady_clock;
 
-// While the camera moves (and this long after the last input) frames are
-// drawn at a lower resolution without SSAO; then one full-quality frame.
-inline constexpr double kSettleSeconds = 0.15;
-// Motion frames: the window's size divided by one of these, chosen to keep
-// a motion frame near the budget (llvmpipe: fragment work falls with the
-// pixels; a GPU stays at 1).
-inline constexpr double kMotionDivisors[] = {1, 1.5, 2, 3, 4, 6};
+// While the camera moves frames follow app::MotionQuality (core/app/motion.hpp).
 inline constexpr double kMotionBudgetMs = 55;  // 15 frames per second with the panels and the swap
-inline constexpr double kMotionAtomLodPx = 3;  // motion frames: nucleosomes whose atoms are under 3 px drawn as nucleotides
-inline constexpr double kMotionNucleotideLodPx = 2;  // and those whose nucleotides are under 2 px with a third of them
 inline constexpr double kScriptIdleTimeout_s = 300;  // a wait-idle that never ends fails the script
 inline constexpr double kDefaultRadiusNm = 300;       // the neighbours tool's radius at start
 inline constexpr double kMaxRadiusNm = 3000;          // its slider's end
@@ -132,7 +125,7 @@ private:
     bool caption_ = true;  // screenshots say when they show generated detail
     bool have_frame_ = false, frame_full_ = false, dirty_ = true;
     double frame_ms_ = 0, build_ms_ = 0;
-    int motion_step_ = 2;  // index into kMotionDivisors
+    app::MotionQuality motion_{kMotionBudgetMs};
     uint64_t spheres_ = 0;
     std::deque<double> frame_times_;  // ms, the last frames drawn
     Clock::time_point last_input_ = Clock::now(), last_tick_ = Clock::now();

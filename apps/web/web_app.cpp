@@ -126,7 +126,7 @@ void WebApp::resize(int width_px, int height_px, double css_per_px) {
 bool WebApp::moving() const {
     if (!nav_) return false;
     const double since = std::chrono::duration<double>(Clock::now() - last_input_).count();
-    return nav_->animating() || (input_ && input_->dragging()) || since < kSettleSeconds;
+    return nav_->animating() || (input_ && input_->dragging()) || since < app::kSettleSeconds;
 }
 
 bool WebApp::tick() {
@@ -166,30 +166,22 @@ void WebApp::adapt_motion(Clock::time_point now) {
     const double interval = std::chrono::duration<double, std::milli>(now - last_motion_).count();
     const bool consecutive = last_motion_ != Clock::time_point{};  // no full-quality frame since the last one
     last_motion_ = now;
-    const double cost = consecutive ? std::max(frame_ms_, interval) : frame_ms_;
-    const int last = static_cast<int>(std::size(kMotionDivisors)) - 1;
-    if (cost > kMotionBudgetMs * 1.2 && motion_step_ < last) ++motion_step_;
-    else if (cost < kMotionBudgetMs * 0.45 && motion_step_ > 0) --motion_step_;
+    motion_.adapt(consecutive ? std::max(frame_ms_, interval) : frame_ms_);
 }
 
 void WebApp::render_view(bool full) {
-    const double div = full ? 1.0 : kMotionDivisors[motion_step_];
-    const int w = std::max(16, static_cast<int>(std::lround(width_ / div)));
-    const int h = std::max(16, static_cast<int>(std::lround(height_ / div)));
-    renderer_->resize({w, h});
+    const frame::Viewport size = motion_.size(width_, height_, full);
+    const int w = size.width, h = size.height;
+    renderer_->resize(size);
     const auto t0 = Clock::now();
     plan::RenderPlan p = nav_->plan(*genome_, params_);
     if (hover_target_) app::Navigator::highlight(p, *genome_, *hover_target_, kHoverHighlight);
-    scale::ScaleParams q = params_;
-    if (!full) q.atom_lod_px = std::max(q.atom_lod_px, kMotionAtomLodPx);
-    if (!full) q.nucleotide_lod_px = std::max(q.nucleotide_lod_px, kMotionNucleotideLodPx);  // and fewer nucleotides
-    frame_ = frame::build_frame(*genome_, p, q, assets_, {w, h}, *cache_);
+    frame_ = frame::build_frame(*genome_, p, motion_.params(params_, full), assets_, size, *cache_);
     blank_ = p.blank() ? fmt::format("{}: this genome has no data for this level (its finest level is {})", scale::info(p.level).name,
                                      level_name(genome_->finest()))
                        : "";
     build_ms_ = ms_since(t0);
-    if (!full || ssao_ == 0)
-        for (auto& l : frame_.layers) l.ao.enabled = false;
+    if (!full || ssao_ == 0) app::MotionQuality::drop_ssao(frame_);
     const auto stats = renderer_->draw(frame_);
     glFinish();
     frame_ms_ = ms_since(t0);

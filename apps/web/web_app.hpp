@@ -15,6 +15,7 @@
 #include "core/app/describe.hpp"
 #include "core/app/genes.hpp"
 #include "core/app/input.hpp"
+#include "core/app/motion.hpp"
 #include "core/app/navigator.hpp"
 #include "core/app/script.hpp"
 #include "core/frame/build_frame.hpp"
@@ -29,14 +30,8 @@ namespace st::web {
 
 using Clock = std::chrono::steady_clock;
 
-// Adaptive quality while the camera moves, as in the desktop viewer: motion
-// frames at the canvas size divided by one of these, without SSAO; then,
-// this long after the last input, one full-quality frame.
-inline constexpr double kSettleSeconds = 0.15;
-inline constexpr double kMotionDivisors[] = {1, 1.5, 2, 3, 4, 6};
+// While the camera moves frames follow app::MotionQuality (core/app/motion.hpp), as in the desktop viewer.
 inline constexpr double kMotionBudgetMs = 120;  // a page's goal: 5 frames per second or more with the browser's own work
-inline constexpr double kMotionAtomLodPx = 3;   // motion frames: nucleosomes whose atoms are under 3 px drawn as nucleotides
-inline constexpr double kMotionNucleotideLodPx = 2;  // and those whose nucleotides are under 2 px with a third of them
 inline constexpr float kHoverHighlight = 0.35f; // the next-focus highlight under the cursor
 
 class WebApp {
@@ -139,7 +134,7 @@ private:
     double css_per_px_ = 1;       // CSS pixels per device pixel
     bool have_frame_ = false, frame_full_ = false, dirty_ = true;
     double frame_ms_ = 0, build_ms_ = 0, full_ms_ = 0;
-    int motion_step_ = 2;
+    app::MotionQuality motion_{kMotionBudgetMs};
     int frame_w_ = 0, frame_h_ = 0;
     uint64_t spheres_ = 0, frames_ = 0;
     Clock::time_point last_input_ = Clock::now(), last_tick_ = Clock::now(), last_motion_{};

@@ -9,6 +9,7 @@
 #include "core/app/describe.hpp"
 #include "core/app/genes.hpp"
 #include "core/app/input.hpp"
+#include "core/app/motion.hpp"
 #include "core/app/navigator.hpp"
 #include "core/app/script.hpp"
 #include "core/app/search.hpp"
@@ -577,4 +578,41 @@ TEST(AppGenes, NearestAgreesWithAFullScan) {
             }
         }
     }
+}
+
+TEST(MotionQuality, MotionFramesAreSmallerAndLighterAndFollowTheBudget) {
+    // Both viewers' policy: a full frame is the view's size and parameters;
+    // a motion frame divides the size, draws far atoms as nucleotides and
+    // far nucleotides coarse, and steps coarser over the budget, finer well
+    // under it, within the divisors.
+    app::MotionQuality m(100);
+    EXPECT_EQ(m.step(), app::kMotionStartStep);
+    const frame::Viewport full = m.size(1280, 720, true);
+    EXPECT_EQ(full.width, 1280);
+    EXPECT_EQ(full.height, 720);
+    const frame::Viewport moving = m.size(1280, 720, false);
+    EXPECT_EQ(moving.width, 640);  // divisor 2 at the start
+    EXPECT_EQ(moving.height, 360);
+    scale::ScaleParams p;
+    p.atom_lod_px = 0.5;
+    EXPECT_EQ(m.params(p, true).atom_lod_px, 0.5);
+    EXPECT_EQ(m.params(p, true).nucleotide_lod_px, 0);
+    EXPECT_EQ(m.params(p, false).atom_lod_px, app::kMotionAtomLodPx);
+    EXPECT_EQ(m.params(p, false).nucleotide_lod_px, app::kMotionNucleotideLodPx);
+    p.atom_lod_px = 8;  // a user's coarser choice stays
+    EXPECT_EQ(m.params(p, false).atom_lod_px, 8);
+    m.adapt(100);  // within the band: unchanged
+    EXPECT_EQ(m.step(), app::kMotionStartStep);
+    for (int i = 0; i < 20; ++i) m.adapt(500);
+    EXPECT_EQ(m.step(), static_cast<int>(std::size(app::kMotionDivisors)) - 1);
+    EXPECT_EQ(m.size(1280, 720, false).width, 213);
+    EXPECT_EQ(m.size(40, 30, false).height, 16);  // never under 16 px
+    for (int i = 0; i < 20; ++i) m.adapt(10);
+    EXPECT_EQ(m.step(), 0);
+    EXPECT_EQ(m.size(1280, 720, false).width, 1280);
+    frame::Frame f;
+    f.layers.resize(2);
+    for (auto& l : f.layers) l.ao.enabled = true;
+    app::MotionQuality::drop_ssao(f);
+    for (const auto& l : f.layers) EXPECT_FALSE(l.ao.enabled);
 }

@@ -1,0 +1,41 @@
+// Adaptive quality while the camera moves, for every viewer (the desktop
+// window, the page): motion frames at the view's size divided by one of
+// kMotionDivisors, chosen to keep them near the viewer's budget, without
+// SSAO and with fewer spheres (far atoms as nucleotides, far nucleotides
+// from the coarse table); then, kSettleSeconds after the last input, one
+// full-quality frame. GL-free: the viewers draw what it says.
+#pragma once
+
+#include "core/frame/frame.hpp"
+#include "core/scale/params.hpp"
+
+namespace st::app {
+
+inline constexpr double kSettleSeconds = 0.15;
+inline constexpr double kMotionDivisors[] = {1, 1.5, 2, 3, 4, 6};
+inline constexpr int kMotionStartStep = 2;             // index into kMotionDivisors of the first motion frame
+inline constexpr double kMotionAtomLodPx = 3;          // nucleosomes whose atoms are under 3 px drawn as nucleotides
+inline constexpr double kMotionNucleotideLodPx = 2;    // and those whose nucleotides are under 2 px with a third of them
+inline constexpr double kMotionCoarserAbove = 1.2;     // of the budget: the next motion frame coarser
+inline constexpr double kMotionFinerBelow = 0.45;      // of the budget: the next motion frame finer
+
+class MotionQuality {
+public:
+    explicit MotionQuality(double budget_ms) : budget_ms_(budget_ms) {}
+    // The size of the next frame for a view of w x h pixels.
+    frame::Viewport size(int w, int h, bool full) const;
+    // The parameters of the next frame: a motion frame's have fewer spheres.
+    scale::ScaleParams params(const scale::ScaleParams& p, bool full) const;
+    // Without SSAO (motion frames, or SSAO turned off).
+    static void drop_ssao(frame::Frame& f);
+    // After a motion frame that cost ms: coarser over the budget, finer well under it.
+    void adapt(double ms);
+    int step() const { return step_; }
+    double budget_ms() const { return budget_ms_; }
+
+private:
+    double budget_ms_;
+    int step_ = kMotionStartStep;
+};
+
+}  // namespace st::app
