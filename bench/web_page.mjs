@@ -29,7 +29,7 @@ try {
   const t = await page.eval('scaletrotter.test');
   const canvas = await page.eval("[document.getElementById('view').width, document.getElementById('view').height]");
   console.log(`preset ${preset}, canvas ${canvas[0]}x${canvas[1]}`);
-  console.log(`first frame: ${first} ms after navigation (module ${t.moduleMs.toFixed(0)} ms, generation ${t.generateMs.toFixed(0)} ms)`);
+  console.log(`first frame: ${first} ms after navigation (module ${t.moduleMs.toFixed(0)} ms, generation ${t.generateMs.toFixed(0)} ms, ${t.helperChromosomes} chromosomes placed by the worker)`);
   const rows = [];
   for (const level of (process.env.ST_LEVELS || '0,1,2,3,4,5,6,7').split(',').map(Number)) {
     const r = await page.eval(`(async () => {

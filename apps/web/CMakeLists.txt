@@ -9,11 +9,11 @@ set_target_properties(scaletrotter_web PROPERTIES OUTPUT_NAME scaletrotter SUFFI
 target_link_options(scaletrotter_web PRIVATE
   -sMAX_WEBGL_VERSION=2 -sMIN_WEBGL_VERSION=2
   -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB -sINITIAL_MEMORY=64MB
-  -sMODULARIZE=1 -sEXPORT_NAME=createScaleTrotter -sENVIRONMENT=web
+  -sMODULARIZE=1 -sEXPORT_NAME=createScaleTrotter -sENVIRONMENT=web,worker
   -sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString
   -sEXPORTED_FUNCTIONS=_malloc,_free,_main
   -sTOTAL_STACK=1MB)
 # The page itself, beside the module.
-foreach(f index.html app.js)
+foreach(f index.html app.js gen_worker.js)
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/${f} ${ST_WEB_SITE}/${f} COPYONLY)
 endforeach()

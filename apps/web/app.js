@@ -22,6 +22,8 @@ function bind() {
   const s = 'string', n = 'number';
   const f = (name, ret, args) => { ST[name] = M.cwrap('st_' + name, ret, args); };
   f('init', s, [s]); f('generate_start', s, [s]); f('generate_step', n, [n]); f('open', s, [n, n, s]);
+  f('generate_claim', n, []); f('generate_slot', n, [n]); f('generate_slot_bytes', n, [n]);
+  f('generate_placed', null, [n]); f('generate_place_here', null, [n]); f('generate_waiting', n, []);
   f('resize', null, [n, n, n]); f('tick', n, []);
   f('mouse_move', null, [n, n]); f('mouse_button', null, [n, n, n, n]); f('mouse_leave', null, []);
   f('wheel', null, [n, n]); f('key', null, [s, n]);
@@ -59,6 +61,9 @@ const nextPaint = () => new Promise((r) => requestAnimationFrame(() => setTimeou
 
 async function stStart() {
   const t0 = performance.now();
+  const h = parseHash();
+  // The generation worker loads its module beside this one's.
+  earlyHelper = startHelper(h.preset || 'human');
   try {
     M = await createScaleTrotter({ print: (t) => test.log.push(t), printErr: (t) => test.log.push(t) });
   } catch (e) {
@@ -69,13 +74,17 @@ async function stStart() {
   test.moduleMs = performance.now() - t0;
   bind();
   const err = ST.init('#view');
-  if (err) { setLoading(err); test.errors.push(err); return; }
+  if (err) { if (earlyHelper) earlyHelper.stop(); setLoading(err); test.errors.push(err); return; }
   fitCanvas();
   new ResizeObserver(fitCanvas).observe($('stage'));
   wireInput();
   wirePanels();
-  const h = parseHash();
-  await makeGenome(h.preset || 'human');
+  // The genome after the WebGL context: begun before it, the context's
+  // start (a second of the GPU process in a software renderer) competes with
+  // the worker for the cores, and the first frame came later (8.0-9.6 s
+  // against 6.8-7.3 s, docs/BENCHMARKS.md).
+  const making = await beginGenome(h.preset || 'human');
+  await finishGenome(making);
   if (h.focus || h.scale || h.offset) {
     const e = ST.set_view(h.focus || '', parseFloat(h.scale || '0'), parseFloat(h.offset || '0'));
     if (e) showError('link: ' + e);
@@ -88,14 +97,32 @@ async function stStart() {
 }
 
 // The built-in genome, one chromosome at a time between animation frames:
-// the page stays responsive and the bar shows how far it is.
-async function makeGenome(preset) {
+// the page stays responsive and the bar shows how far it is. A Web Worker
+// (gen_worker.js) places chromosomes on a second core meanwhile.
+async function makeGenome(preset) { await finishGenome(await beginGenome(preset)); }
+
+async function beginGenome(preset) {
   setLoading(`Making the built-in genome (${preset}) in the page…`);
   const bar = $('loadbar');
   bar.value = 0; bar.max = 1;
   await nextPaint();
-  const t = performance.now();
-  let e = ST.generate_start(preset);
+  const making = { preset, t: performance.now(), helper: null, e: ST.generate_start(preset) };
+  if (!making.e) {
+    making.helper = earlyHelper && earlyHelper.preset === preset ? earlyHelper : startHelper(preset);
+    // The worker starts with this thread's help: wait for it (not long)
+    // before this thread blocks.
+    if (making.helper) { await Promise.race([making.helper.ready, sleep(kHelperWaitMs)]); making.helper.begin(); }
+  } else if (earlyHelper) {
+    earlyHelper.stop();
+  }
+  earlyHelper = null;
+  return making;
+}
+
+async function finishGenome(making) {
+  const { preset, helper } = making;
+  const bar = $('loadbar');
+  let e = making.e;
   if (!e) {
     for (;;) {
       const f = ST.generate_step(100);
@@ -103,14 +130,78 @@ async function makeGenome(preset) {
       if (f < 0) { e = JSON.parse(ST.state()).error || 'the genome could not be made'; break; }
       bar.value = f;
       $('loadtext').textContent = `Making the built-in genome (${preset}) in the page: ${(100 * f).toFixed(0)}%`;
-      await yieldTask();
+      if (helper && ST.generate_waiting()) await helper.next(); else await yieldTask();
+      if (helper) await helper.drain();
     }
   }
-  test.generateMs = performance.now() - t;
+  if (helper) helper.stop();
+  test.generateMs = performance.now() - making.t;
+  test.helperChromosomes = helper ? helper.placed : 0;
   bar.removeAttribute('value');
   setLoading('');
   if (e) showError(e);
   afterGenome();
+}
+
+// The worker's share: it is sent chromosomes this thread claims (enough at
+// once to keep it busy while this thread allocates the genome, then one
+// more for each it returns) and their positions are copied into the
+// genome. If it fails, this thread places what it had and goes on alone;
+// where there are no workers, startHelper returns null.
+const kHelperAhead = 12;     // chromosomes sent before the first comes back (the largest: ~3 s of work)
+const kHelperKeep = 3;       // then kept in flight
+const kHelperWaitMs = 2000;  // longest wait for the worker's module before starting without it
+let earlyHelper = null;
+function startHelper(preset) {
+  let w;
+  try { w = new Worker('gen_worker.js'); } catch (err) { test.log.push('no generation worker: ' + err); return null; }
+  const h = { preset, placed: 0, seen: 0, out: new Set(), waiters: [], failed: false, begun: false };
+  const wake = () => { const ws = h.waiters; h.waiters = []; ws.forEach((r) => r()); };
+  let ready = null;
+  h.ready = new Promise((r) => { ready = r; });
+  const feed = (n) => {
+    while (h.begun && !h.failed && h.out.size < n) {
+      const c = ST.generate_claim();
+      if (c < 0) break;
+      h.out.add(c);
+      w.postMessage({ t: c });
+    }
+  };
+  const fail = (why) => {
+    if (h.failed) return;
+    h.failed = true;
+    test.log.push('generation worker: ' + why);
+    w.terminate();
+    for (const c of h.out) ST.generate_place_here(c);
+    h.out.clear();
+    ready();
+    wake();
+  };
+  w.onmessage = (ev) => {
+    const m = ev.data;
+    h.seen++;
+    if (m.error) { fail(m.error); return; }
+    if (m.ready) { ready(); return; }
+    if (h.failed) return;
+    h.out.delete(m.t);
+    const ptr = ST.generate_slot(m.t);
+    if (ST.generate_slot_bytes(m.t) !== m.bytes.byteLength) { fail(`chromosome ${m.t}: wrong size`); return; }
+    M.HEAPU8.set(new Uint8Array(m.bytes), ptr);  // after generate_slot: the heap may have grown
+    ST.generate_placed(m.t);
+    h.placed++;
+    feed(kHelperKeep);
+    wake();
+  };
+  w.onerror = (ev) => { ev.preventDefault(); fail(ev.message || 'worker error'); };
+  w.postMessage({ preset });
+  h.begin = () => { h.begun = true; feed(kHelperAhead); };
+  // The browser hands this thread one worker message per task it yields:
+  // take every result that came while it was stepping, so that the worker
+  // is fed at once.
+  h.drain = async () => { for (let s0 = -1; s0 !== h.seen;) { s0 = h.seen; await yieldTask(); } };
+  h.next = () => (h.failed ? Promise.resolve() : new Promise((r) => h.waiters.push(r)));
+  h.stop = () => { h.failed = true; w.terminate(); };
+  return h;
 }
 
 function afterGenome() {

@@ -37,16 +37,28 @@ std::string hex(frame::Rgb c) {
 
 }  // namespace
 
-WebApp::WebApp() : ctx_(std::make_unique<render::CurrentContext>()), cache_(std::make_unique<frame::FrameCache>()) {
+WebApp::WebApp() : cache_(std::make_unique<frame::FrameCache>()) {
     assets_.nucleosome_template = &molecule::builtin_template();
 }
 
 WebApp::~WebApp() = default;
 
+void WebApp::attach_gl() {
+    ctx_ = std::make_unique<render::CurrentContext>();
+    renderer_.reset();
+    if (genome_ && width_ >= 16 && height_ >= 16) renderer_ = std::make_unique<render::Renderer>(*ctx_, frame::Viewport{width_, height_});
+    touch();
+}
+
+bool generator_options(const std::string& preset, synth::GeneratorOptions& o) {
+    if (!synth::apply_preset(preset, o)) return false;
+    o.threads = 1;
+    return true;
+}
+
 std::string WebApp::generate_start(const std::string& preset) {
     synth::GeneratorOptions o;
-    if (!synth::apply_preset(preset, o)) return fmt::format("unknown preset '{}'", preset);
-    o.threads = 1;
+    if (!generator_options(preset, o)) return fmt::format("unknown preset '{}'", preset);
     try {
         job_started_ = Clock::now();
         job_ = std::make_unique<synth::GenerationJob>(o);
@@ -64,7 +76,7 @@ double WebApp::generate_step(double budget_ms) {
         const auto t0 = Clock::now();
         bool more = true;
         while (more && ms_since(t0) < budget_ms) more = job_->step();
-        if (more) return std::min(job_->fraction(), 0.999);
+        if (more || !job_->complete()) return std::min(job_->fraction(), 0.999);
         Genome g = job_->finish();
         job_.reset();
         install(std::move(g), "built-in genome (" + job_preset_ + ")", {fmt::format("generated in {:.0f} ms", ms_since(job_started_))});
@@ -75,6 +87,30 @@ double WebApp::generate_step(double budget_ms) {
         return -1;
     }
 }
+
+int WebApp::generate_claim() {
+    if (!job_) return -1;
+    const size_t t = job_->claim();
+    return t < job_->chromosomes() ? static_cast<int>(t) : -1;
+}
+
+std::span<Vec3> WebApp::generate_slot(int t) {
+    if (!job_ || t < 0) return {};
+    return job_->slot(static_cast<size_t>(t));
+}
+
+void WebApp::generate_placed(int t) {
+    if (job_ && t >= 0) job_->placed(static_cast<size_t>(t));
+}
+
+void WebApp::generate_place_here(int t) {
+    if (!job_ || t < 0) return;
+    const std::vector<Vec3> pos = job_->place(static_cast<size_t>(t));
+    std::copy(pos.begin(), pos.end(), job_->slot(static_cast<size_t>(t)).begin());
+    job_->placed(static_cast<size_t>(t));
+}
+
+bool WebApp::generate_waiting() const { return job_ && !job_->complete(); }
 
 std::string WebApp::open(std::span<const uint8_t> bytes, const std::string& name) {
     try {
@@ -104,7 +140,7 @@ void WebApp::install(Genome g, const std::string& name, const std::vector<std::s
     notes_ = notes;
     nav_.emplace(*genome_, plan::resolve_focus(*genome_, {}, params_), 0.0);
     input_.emplace(*nav_);
-    if (width_ >= 16 && height_ >= 16) renderer_ = std::make_unique<render::Renderer>(*ctx_, frame::Viewport{width_, height_});
+    if (ctx_ && width_ >= 16 && height_ >= 16) renderer_ = std::make_unique<render::Renderer>(*ctx_, frame::Viewport{width_, height_});
     have_frame_ = false;
     hover_target_.reset();
     hover_ = {};
@@ -118,7 +154,7 @@ void WebApp::resize(int width_px, int height_px, double css_per_px) {
     if (width_px == width_ && height_px == height_) return;
     width_ = width_px;
     height_ = height_px;
-    if (genome_ && !renderer_ && width_ >= 16 && height_ >= 16)
+    if (ctx_ && genome_ && !renderer_ && width_ >= 16 && height_ >= 16)
         renderer_ = std::make_unique<render::Renderer>(*ctx_, frame::Viewport{width_, height_});
     touch();
 }
@@ -452,7 +488,7 @@ std::string WebApp::cytobands_json(const std::string& chrom) const {
 
 const render::Image& WebApp::screenshot(int w, int h) {
     shot_ = {};
-    if (!genome_ || !nav_) return shot_;
+    if (!genome_ || !nav_ || !ctx_) return shot_;
     if (w <= 0 || h <= 0) w = width_, h = height_;
     try {
         render::Renderer shot(*ctx_, {w, h});

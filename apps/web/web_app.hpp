@@ -34,9 +34,14 @@ using Clock = std::chrono::steady_clock;
 inline constexpr double kMotionBudgetMs = 120;  // a page's goal: 5 frames per second or more with the browser's own work
 inline constexpr float kHoverHighlight = 0.35f; // the next-focus highlight under the cursor
 
+// The generator's options for a preset, the same in the page and its worker.
+bool generator_options(const std::string& preset, synth::GeneratorOptions& o);
+
 class WebApp {
 public:
-    WebApp();  // the GL context must be current
+    WebApp();  // no GL yet: the genome can be made before the context exists
+    // The canvas's WebGL 2 context is current: draw with it from now on.
+    void attach_gl();
     ~WebApp();
 
     // The built-in genome of a generator preset ("human", "mini", ...), in
@@ -46,6 +51,16 @@ public:
     // otherwise the fraction done, 0..1, after about `budget_ms` of work.
     std::string generate_start(const std::string& preset);
     double generate_step(double budget_ms);
+    // Chromosomes placed by the page's Web Worker, a Placer job in its own
+    // module (synth::GenerationJob): claim one for it (-1 when none is
+    // left), copy its finest positions to slot, then placed. place_here
+    // places a claimed one in this module (a worker that failed). waiting:
+    // nothing is left to step, but the worker has chromosomes out.
+    int generate_claim();
+    std::span<Vec3> generate_slot(int t);
+    void generate_placed(int t);
+    void generate_place_here(int t);
+    bool generate_waiting() const;
     // A user's file from bytes (every format the readers know); on an error
     // the current genome stays and the error is returned.
     std::string open(std::span<const uint8_t> bytes, const std::string& name);

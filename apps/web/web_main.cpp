@@ -8,12 +8,17 @@
 #include <memory>
 #include <string>
 
+#include "core/synth/generator.hpp"
 #include "web_app.hpp"
 
 namespace {
 
 std::unique_ptr<st::web::WebApp> g_app;
 std::string g_text;  // the last string handed to JavaScript
+
+// The worker's side (gen_worker.js): a Placer job, no WebApp and no GL.
+std::unique_ptr<st::synth::GenerationJob> g_placer;
+std::vector<st::Vec3> g_placed;
 
 const char* hand(std::string s) {
     g_text = std::move(s);
@@ -24,7 +29,8 @@ const char* hand(std::string s) {
 
 extern "C" {
 
-// Creates the WebGL 2 context on the canvas and the viewer; "" or the error.
+// Creates the WebGL 2 context on the canvas (and the viewer, unless
+// st_generate_start made it); "" or the error.
 EMSCRIPTEN_KEEPALIVE const char* st_init(const char* canvas_selector) {
     EmscriptenWebGLContextAttributes a;
     emscripten_webgl_init_context_attributes(&a);
@@ -40,15 +46,54 @@ EMSCRIPTEN_KEEPALIVE const char* st_init(const char* canvas_selector) {
     if (ctx <= 0) return hand("this browser gives no WebGL 2 context (ScaleTrotter needs WebGL 2)");
     emscripten_webgl_make_context_current(ctx);
     try {
-        g_app = std::make_unique<st::web::WebApp>();
+        if (!g_app) g_app = std::make_unique<st::web::WebApp>();
+        g_app->attach_gl();
     } catch (const std::exception& e) {
         return hand(e.what());
     }
     return hand("");
 }
 
-EMSCRIPTEN_KEEPALIVE const char* st_generate_start(const char* preset) { return hand(g_app->generate_start(preset)); }
+// May come before st_init: the genome is made while the context starts.
+EMSCRIPTEN_KEEPALIVE const char* st_generate_start(const char* preset) {
+    if (!g_app) g_app = std::make_unique<st::web::WebApp>();
+    return hand(g_app->generate_start(preset));
+}
 EMSCRIPTEN_KEEPALIVE double st_generate_step(double budget_ms) { return g_app->generate_step(budget_ms); }
+// Chromosomes placed by the worker (WebApp::generate_claim and the rest).
+EMSCRIPTEN_KEEPALIVE int st_generate_claim() { return g_app->generate_claim(); }
+EMSCRIPTEN_KEEPALIVE void* st_generate_slot(int t) { return g_app->generate_slot(t).data(); }
+EMSCRIPTEN_KEEPALIVE int st_generate_slot_bytes(int t) { return static_cast<int>(g_app->generate_slot(t).size_bytes()); }
+EMSCRIPTEN_KEEPALIVE void st_generate_placed(int t) { g_app->generate_placed(t); }
+EMSCRIPTEN_KEEPALIVE void st_generate_place_here(int t) { g_app->generate_place_here(t); }
+EMSCRIPTEN_KEEPALIVE int st_generate_waiting() { return g_app->generate_waiting() ? 1 : 0; }
+
+// In the worker: a Placer job for the preset ("" or the error), then the
+// finest positions of chromosome t (the pointer, valid until the next
+// call; null on an error, in st_placer_error) and their size in bytes.
+EMSCRIPTEN_KEEPALIVE const char* st_placer_start(const char* preset) {
+    st::synth::GeneratorOptions o;
+    if (!st::web::generator_options(preset, o)) return hand(std::string("unknown preset ") + preset);
+    try {
+        g_placer = std::make_unique<st::synth::GenerationJob>(o, st::synth::Progress{},
+                                                               st::synth::GenerationJob::Role::Placer);
+    } catch (const std::exception& e) {
+        return hand(e.what());
+    }
+    return hand("");
+}
+EMSCRIPTEN_KEEPALIVE const void* st_placer_place(int t) {
+    try {
+        if (!g_placer || t < 0) throw std::logic_error("no placer job");
+        g_placed = g_placer->place(static_cast<size_t>(t));
+    } catch (const std::exception& e) {
+        hand(e.what());
+        return nullptr;
+    }
+    return g_placed.data();
+}
+EMSCRIPTEN_KEEPALIVE int st_placer_bytes() { return static_cast<int>(g_placed.size() * sizeof(st::Vec3)); }
+EMSCRIPTEN_KEEPALIVE const char* st_placer_error() { return g_text.c_str(); }
 
 // Opens a file's bytes (malloc'd by the caller, freed here).
 EMSCRIPTEN_KEEPALIVE const char* st_open(uint8_t* bytes, int size, const char* name) {

@@ -37,7 +37,7 @@ if (!existsSync(join(web, 'scaletrotter.wasm'))) {
 }
 // The site: the page and the fixtures side by side.
 const site = mkdtempSync(join(tmpdir(), 'st-site-'));
-for (const f of ['index.html', 'app.js', 'scaletrotter.js', 'scaletrotter.wasm']) symlinkSync(join(web, f), join(site, f));
+for (const f of readdirSync(web)) symlinkSync(join(web, f), join(site, f));  // the whole page, its worker too
 for (const f of readdirSync(join(root, 'tests/web/site'))) symlinkSync(join(root, 'tests/web/site', f), join(site, f));
 symlinkSync(dirname(golden), join(site, 'golden'));
 const port = 18000 + Math.floor(Math.random() * 2000);
@@ -53,6 +53,9 @@ try {
   const opened = Date.now() - t0;
   const t = await page.eval('scaletrotter.test');
   console.log(`first frame ${opened} ms after navigation (generation ${t.generateMs.toFixed(0)} ms in the page)`);
+  // The second core: the Web Worker placed part of the genome (and the
+  // genome is whole: the journey below runs on it).
+  check(t.helperChromosomes > 0, `the generation worker placed ${t.helperChromosomes} of the chromosomes`);
   const script = readFileSync(join(root, 'tests/web/site/journey.txt'), 'utf8');
   const r = await page.eval(`scaletrotter.runScript(${JSON.stringify(script)}, 'journey.txt')`, 240000);
   check(r.ok, `journey.txt replayed${r.ok ? '' : ': ' + r.message}`);

@@ -13,6 +13,7 @@
 #include "core/synth/hilbert.hpp"
 #include "core/synth/territories.hpp"
 #include "core/util/embedded_data.hpp"
+#include "core/util/fast_sin.hpp"
 #include "core/util/rng.hpp"
 
 namespace st::synth {
@@ -67,8 +68,9 @@ std::string options_key(const GeneratorOptions& o) {
     // The leading generator version changes whenever the same options make a
     // different genome, so that caches of an older generator are not reused
     // (g2: domain mixing and flattened gene-poor territories; g3: consecutive
-    // nucleosomes no further apart than their linker DNA reaches, issue 8).
-    return fmt::format("g3-k{}-o{}-ls{}-f{}-bp{}-npf{}-fpl{}-d{}-fill{}-r{}-s{}", static_cast<int>(o.karyotype),
+    // nucleosomes no further apart than their linker DNA reaches, issue 8;
+    // g4: the warp's sine computed by fast_sin, a few positions an ulp apart).
+    return fmt::format("g4-k{}-o{}-ls{}-f{}-bp{}-npf{}-fpl{}-d{}-fill{}-r{}-s{}", static_cast<int>(o.karyotype),
                        only, o.length_scale, static_cast<int>(o.finest), o.bp_per_nucleosome,
                        o.nucleosomes_per_fiber, o.fibers_per_locus, o.nucleus_diameter_nm,
                        o.territory_fill, o.nucleosome_radius_nm, o.seed);
@@ -107,7 +109,7 @@ struct Warp {
     void apply(double& x, double& y, double& z) const {
         double d[3] = {0, 0, 0};
         for (int k = 0; k < 6; ++k) {
-            const double s = amp[k] * std::sin(f[k][0] * x + f[k][1] * y + f[k][2] * z + ph[k]);
+            const double s = amp[k] * fast_sin(f[k][0] * x + f[k][1] * y + f[k][2] * z + ph[k]);
             d[k % 3] += s;
         }
         x += d[0];
@@ -237,12 +239,22 @@ struct GenerationJob::State {
     std::atomic<size_t> next{0};
     std::vector<size_t> order;
     std::vector<Point3d> scratch;  // step()'s (one thread); generate's threads have their own
-    void fill(size_t t, std::vector<Point3d>& pts);
+    Role role = Role::Genome;
+    bool allocated = false;
+    std::vector<uint8_t> derived;  // per chromosome of `order`: its levels are complete
+    void allocate();
+    void place(size_t t, std::vector<Point3d>& pts, Vec3* out, bool report);
+    void derive(size_t t);
+    void fill(size_t t, std::vector<Point3d>& pts) {
+        place(t, pts, &g.levels[finest].pos[plan[order[t]].offset[finest]], true);
+        derive(t);
+    }
 };
 
-GenerationJob::GenerationJob(const GeneratorOptions& opts, Progress prog) : s_(std::make_unique<State>()) {
+GenerationJob::GenerationJob(const GeneratorOptions& opts, Progress prog, Role role) : s_(std::make_unique<State>()) {
     State& S = *s_;
     S.o = opts;
+    S.role = role;
     S.progress = std::move(prog);
     const GeneratorOptions& o = S.o;
     if (o.bp_per_nucleosome == 0 || o.nucleosomes_per_fiber == 0 || o.fibers_per_locus == 0)
@@ -326,36 +338,48 @@ GenerationJob::GenerationJob(const GeneratorOptions& opts, Progress prog) : s_(s
     g.assembly = "hg38";
     g.level_count = finest + 1;
     for (int k = 0; k <= finest; ++k) {
-        Level& lv = g.levels[k];
-        lv.pos.resize(total[k]);
-        lv.start.resize(total[k]);
-        if (k > 0) lv.parent.resize(total[k]);
         const double m = k == 0 ? 0.0 : static_cast<double>(bp[k] / bp[finest]);
-        lv.uniform_radius = static_cast<float>(0.8 * std::cbrt(3.0 * m * v_elem / (4 * M_PI)));
+        g.levels[k].uniform_radius = static_cast<float>(0.8 * std::cbrt(3.0 * m * v_elem / (4 * M_PI)));
     }
     if (finest == 3) g.levels[3].uniform_radius = static_cast<float>(o.nucleosome_radius_nm);
-    for (int k = 0; k < finest; ++k) g.levels[k].radius.resize(total[k]);
-    g.levels[0].end.resize(plan.size());
-    for (size_t c = 0; c < plan.size(); ++c) {
-        const auto& p = plan[c];
-        g.chromosomes.push_back({p.spec.name, p.copy, p.copy_index, p.length});
-        g.levels[0].start[c] = 0;
-        g.levels[0].end[c] = p.length;
-    }
+    for (const auto& p : plan) g.chromosomes.push_back({p.spec.name, p.copy, p.copy_index, p.length});
 
     std::vector<size_t>& order = S.order;
     order.resize(plan.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::sort(order.begin(), order.end(),
               [&](size_t a, size_t b) { return plan[a].count[finest] > plan[b].count[finest]; });
+    S.derived.assign(order.size(), 0);
+}
+
+// The genome's arrays: most of its memory, first touched here (in the page,
+// the growth of the module's memory costs about as much as placing the
+// chromosomes), so a job allocates them when it first needs them.
+void GenerationJob::State::allocate() {
+    if (allocated) return;
+    if (role == Role::Placer) throw std::logic_error("generator: a placer job has no genome");
+    allocated = true;
+    for (int k = 0; k <= finest; ++k) {
+        Level& lv = g.levels[k];
+        lv.pos.resize(total[k]);
+        lv.start.resize(total[k]);
+        if (k > 0) lv.parent.resize(total[k]);
+        if (k < finest) lv.radius.resize(total[k]);
+    }
+    g.levels[0].end.resize(plan.size());
+    for (size_t c = 0; c < plan.size(); ++c) {
+        g.levels[0].start[c] = 0;
+        g.levels[0].end[c] = plan[c].length;
+    }
 }
 
 // One chromosome of the plan (order[t]): its finest level along the
-// fractal globule, then the coarser levels as centroids.
-void GenerationJob::State::fill(size_t t, std::vector<Point3d>& pts) {
+// fractal globule, written to out (count[finest] positions).
+void GenerationJob::State::place(size_t t, std::vector<Point3d>& pts, Vec3* out, bool report) {
     const size_t c = order[t];
     const ChromPlan& p = plan[c];
     Rng rng(o.seed * 0x9E3779B97F4A7C15ull + c * 7919 + 1);
+    const float room_radius = g.levels[finest].uniform_radius;
     const Mat3 rot = random_rotation(rng);
     const Warp warp(rng);
     const double radius = terr_r[c];
@@ -375,7 +399,6 @@ void GenerationJob::State::fill(size_t t, std::vector<Point3d>& pts) {
     }
     pts.resize(n);
     hilbert_fill(n, pts.data());
-    Level& fl = g.levels[finest];
     const uint64_t chunk = 1u << 16;
     for (uint64_t i = 0; i < n; ++i) {
         double x = 2 * pts[i].x - 1, y = 2 * pts[i].y - 1, z = 2 * pts[i].z - 1;
@@ -393,25 +416,35 @@ void GenerationJob::State::fill(size_t t, std::vector<Point3d>& pts) {
         wx += shift * ux;
         wy += shift * uy;
         wz += shift * uz;
-        const uint64_t gi = p.offset[finest] + i;
         double px = centre[c].x + radius * wx, py = centre[c].y + radius * wy, pz = centre[c].z + radius * wz;
         // Keep every sphere inside the nucleus.
-        const double pr = std::sqrt(px * px + py * py + pz * pz), room = rn - fl.uniform_radius;
+        const double pr = std::sqrt(px * px + py * py + pz * pz), room = rn - room_radius;
         if (pr > room) {
             px *= room / pr;
             py *= room / pr;
             pz *= room / pr;
         }
-        fl.pos[gi] = {static_cast<float>(px), static_cast<float>(py), static_cast<float>(pz)};
-        if ((i + 1) % chunk == 0) {
-            done += chunk;
-            if (progress) progress(done.load(), total[finest]);
+        out[i] = {static_cast<float>(px), static_cast<float>(py), static_cast<float>(pz)};
+        if (report && (i + 1) % chunk == 0) {
+            const uint64_t now = done += chunk;
+            if (progress) progress(now, total[finest]);
         }
     }
-    done += n % chunk;
-    if (progress) progress(done.load(), total[finest]);
+    if (report) {
+        const uint64_t now = done += n % chunk;
+        if (progress) progress(now, total[finest]);
+    }
     if (finest == static_cast<int>(LevelId::Nucleosome) && static_cast<double>(bp[3]) > kCoreBp)
-        bound_linker_steps(&fl.pos[p.offset[finest]], n, (static_cast<double>(bp[3]) - kCoreBp) * kBpRiseNm);
+        bound_linker_steps(out, n, (static_cast<double>(bp[3]) - kCoreBp) * kBpRiseNm);
+}
+
+// The coarser levels of chromosome t from its finest positions (in place):
+// ranges, parents, centroids.
+void GenerationJob::State::derive(size_t t) {
+    const size_t c = order[t];
+    const ChromPlan& p = plan[c];
+    const uint64_t n = p.count[finest];
+    Level& fl = g.levels[finest];
     // Ranges and parents of every level of this chromosome.
     for (int k = 1; k <= finest; ++k) {
         Level& lv = g.levels[k];
@@ -446,6 +479,7 @@ void GenerationJob::State::fill(size_t t, std::vector<Point3d>& pts) {
             lv.radius[gi] = static_cast<float>(std::max(std::sqrt(rg2 * 5.0 / 3.0), double{lv.uniform_radius}));
         }
     }
+    derived[t] = 1;
 }
 
 GenerationJob::~GenerationJob() = default;
@@ -453,11 +487,45 @@ GenerationJob::~GenerationJob() = default;
 size_t GenerationJob::chromosomes() const { return s_->order.size(); }
 
 bool GenerationJob::step() {
-    const size_t t = s_->next.fetch_add(1);
-    if (t >= s_->order.size()) return false;
-    s_->fill(t, s_->scratch);
-    if (t + 1 == s_->order.size()) s_->scratch = {};
+    State& S = *s_;
+    const size_t t = S.next.fetch_add(1);
+    if (t >= S.order.size()) {
+        S.scratch = {};
+        return false;
+    }
+    S.allocate();
+    S.fill(t, S.scratch);
     return true;
+}
+
+size_t GenerationJob::claim() {
+    const size_t t = s_->next.fetch_add(1);
+    return std::min(t, s_->order.size());
+}
+
+std::vector<Vec3> GenerationJob::place(size_t t) const {
+    if (t >= s_->order.size()) throw std::out_of_range("generator: no such chromosome");
+    std::vector<Point3d> pts;
+    std::vector<Vec3> out(static_cast<size_t>(s_->plan[s_->order[t]].count[s_->finest]));
+    s_->place(t, pts, out.data(), false);
+    return out;
+}
+
+std::span<Vec3> GenerationJob::slot(size_t t) {
+    State& S = *s_;
+    if (t >= S.order.size()) throw std::out_of_range("generator: no such chromosome");
+    S.allocate();
+    const ChromPlan& p = S.plan[S.order[t]];
+    return {&S.g.levels[S.finest].pos[p.offset[S.finest]], static_cast<size_t>(p.count[S.finest])};
+}
+
+void GenerationJob::placed(size_t t) {
+    State& S = *s_;
+    if (t >= S.order.size() || S.derived[t]) throw std::logic_error("generator: chromosome placed twice or unknown");
+    S.allocate();
+    S.derive(t);
+    const uint64_t now = S.done += S.plan[S.order[t]].count[S.finest];
+    if (S.progress) S.progress(now, S.total[S.finest]);
 }
 
 double GenerationJob::fraction() const {
@@ -465,7 +533,13 @@ double GenerationJob::fraction() const {
     return all ? static_cast<double>(s_->done.load()) / static_cast<double>(all) : 1.0;
 }
 
+bool GenerationJob::complete() const {
+    return std::count(s_->derived.begin(), s_->derived.end(), 0) == 0;
+}
+
 Genome GenerationJob::finish() {
+    if (!complete())
+        throw std::logic_error("generator: finish() before every chromosome was placed");
     Genome& g = s_->g;
     if (auto err = finish_levels(g); !err.empty()) throw std::logic_error("generator: " + err);
     compute_bounds(g);
@@ -475,6 +549,7 @@ Genome GenerationJob::finish() {
 Genome generate(const GeneratorOptions& o, const Progress& progress) {
     GenerationJob job(o, progress);
     GenerationJob::State& S = *job.s_;
+    S.allocate();
     auto work = [&] {
         std::vector<Point3d> pts;
         for (size_t t; (t = S.next.fetch_add(1)) < S.order.size();) S.fill(t, pts);

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -57,16 +58,32 @@ Genome generate(const GeneratorOptions& o, const Progress& progress = {});
 // places the territories, each step() fills one chromosome (largest first;
 // false when none is left), finish() completes the levels. The genome is the
 // one generate() makes with the same options, whatever the threads.
+//
+// A second thread without shared memory (the page's Web Worker, with its own
+// module) can take chromosomes too: the main job claim()s one, a job made
+// with Role::Placer and the same options place()s it (the finest level's
+// positions, the bulk of the work, without allocating the genome), and the
+// main job copies them into slot(t) and calls placed(t), which derives the
+// coarser levels. The genome is the same.
 class GenerationJob {
 public:
-    explicit GenerationJob(const GeneratorOptions& o, Progress progress = {});
+    enum class Role { Genome, Placer };
+    explicit GenerationJob(const GeneratorOptions& o, Progress progress = {}, Role role = Role::Genome);
     ~GenerationJob();
     GenerationJob(const GenerationJob&) = delete;
     GenerationJob& operator=(const GenerationJob&) = delete;
     bool step();
     size_t chromosomes() const;
     double fraction() const;  // of the finest level's elements placed, 0..1
-    Genome finish();
+    Genome finish();          // throws std::logic_error if a chromosome is missing
+    bool complete() const;    // every chromosome placed: finish() may be called
+
+    // Taking chromosomes elsewhere (see above). claim() returns the next
+    // chromosome no step() has taken, or chromosomes() when none is left.
+    size_t claim();
+    std::vector<Vec3> place(size_t t) const;  // a Placer's (or any job's) finest positions of chromosome t
+    std::span<Vec3> slot(size_t t);           // where chromosome t's finest positions go
+    void placed(size_t t);                    // slot(t) holds them: derive the coarser levels
 
 private:
     struct State;

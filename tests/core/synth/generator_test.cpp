@@ -1,6 +1,7 @@
 // Properties of the built-in genome: structure, physical plausibility, and
 // the statistics of real nuclei (Hi-C contact scaling, radial order).
 #include "core/synth/generator.hpp"
+#include "core/util/fast_sin.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <map>
+#include <span>
 #include <sstream>
 
 using namespace st;
@@ -222,6 +224,52 @@ TEST(Generator, InStepsTheSameGenomeAsGenerate) {
     }
 }
 
+TEST(Generator, ChromosomesPlacedByASecondJobGiveTheSameGenome) {
+    // The page's Web Worker has its own module and memory: a Placer job with
+    // the same options places the chromosomes that the main job claims for
+    // it, and the main job copies them in. Every other chromosome here.
+    GeneratorOptions o;
+    ASSERT_TRUE(synth::apply_preset("mini", o));
+    o.threads = 2;
+    const Genome a = synth::generate(o);
+    synth::GenerationJob job(o);
+    const synth::GenerationJob placer(o, {}, synth::GenerationJob::Role::Placer);
+    ASSERT_EQ(placer.chromosomes(), job.chromosomes());
+    EXPECT_THROW((void)job.finish(), std::logic_error);  // nothing placed yet
+    size_t by_placer = 0;
+    for (bool more = true; more;) {
+        const size_t t = job.claim();
+        if (t < job.chromosomes()) {
+            const std::vector<Vec3> pos = placer.place(t);
+            const std::span<Vec3> slot = job.slot(t);
+            ASSERT_EQ(pos.size(), slot.size());
+            std::copy(pos.begin(), pos.end(), slot.begin());
+            const double before = job.fraction();
+            job.placed(t);
+            EXPECT_GT(job.fraction(), before);
+            EXPECT_THROW(job.placed(t), std::logic_error);  // twice
+            ++by_placer;
+        }
+        more = job.step();
+    }
+    EXPECT_EQ(by_placer, (a.chromosomes.size() + 1) / 2);
+    EXPECT_DOUBLE_EQ(job.fraction(), 1.0);
+    EXPECT_EQ(job.claim(), job.chromosomes());  // none left
+    const Genome b = job.finish();
+    ASSERT_EQ(a.level_count, b.level_count);
+    for (int k = 0; k < a.level_count; ++k) {
+        ASSERT_EQ(a.levels[k].pos.size(), b.levels[k].pos.size());
+        EXPECT_EQ(0, std::memcmp(a.levels[k].pos.data(), b.levels[k].pos.data(), a.levels[k].pos.size() * sizeof(Vec3)));
+        EXPECT_EQ(a.levels[k].start, b.levels[k].start);
+        EXPECT_EQ(a.levels[k].parent, b.levels[k].parent);
+        EXPECT_EQ(a.levels[k].radius, b.levels[k].radius);
+        EXPECT_EQ(a.bounds[k].radius, b.bounds[k].radius);
+    }
+    // A placer holds no genome.
+    synth::GenerationJob lone(o, {}, synth::GenerationJob::Role::Placer);
+    EXPECT_THROW((void)lone.step(), std::logic_error);
+}
+
 TEST(Generator, ContactProbabilityFallsAsInverseGenomicDistance) {
     // Hi-C of real nuclei (and the fractal globule): P(s) ~ s^-1 for 0.5-7 Mb.
     const Genome& g = coarse();
@@ -321,4 +369,22 @@ TEST(Generator, AtMost24BytesPerNucleosome) {
     const double per = static_cast<double>(g.resident_bytes()) / g.levels[3].size();
     RecordProperty("bytes_per_nucleosome", std::to_string(per));
     EXPECT_LE(per, 24.0);
+}
+
+// The warp's sine: within 1e-15 of libm's over the warp's arguments and
+// out to 1e4, odd, and exact at the zeros and peaks that a reduction gets wrong
+// first (the boundaries between multiples of pi).
+TEST(Generator, FastSinMatchesLibm) {
+    double worst = 0;
+    for (double x = -1e4; x <= 1e4; x += 0.0137) worst = std::max(worst, std::abs(fast_sin(x) - std::sin(x)));
+    EXPECT_LT(worst, 1e-15);
+    for (double x = -100; x <= 100; x += 1e-4) {
+        ASSERT_NEAR(fast_sin(x), std::sin(x), 1e-15) << x;
+        ASSERT_EQ(fast_sin(-x), -fast_sin(x)) << x;
+    }
+    for (int k = -20; k <= 20; ++k) {
+        EXPECT_NEAR(fast_sin(k * M_PI), 0.0, 1e-14) << k;
+        EXPECT_NEAR(fast_sin((k + 0.5) * M_PI), (k % 2 == 0) ? 1.0 : -1.0, 1e-14) << k;
+        EXPECT_NEAR(fast_sin(k * M_PI + 1e-9), std::sin(k * M_PI + 1e-9), 1e-14) << k;
+    }
 }
