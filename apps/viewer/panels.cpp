@@ -21,15 +21,37 @@ namespace st::viewer {
 namespace {
 
 constexpr float kPanelWidth = 330;
+constexpr float kPanelMargin = 8;       // between the panels and the window's edges, pixels
+constexpr float kPanelMinHeight = 120;  // pixels
 constexpr size_t kCompletions = 8;
 constexpr float kRowsHeight = 160;  // the neighbours list, pixels
-constexpr float kMarkRadius = 5;
-constexpr float kLegendHeight = 14;  // the colour bar, pixels    // the measure tool's end points, pixels
+constexpr float kMarkRadius = 5;     // the measure tool's end points, pixels
+constexpr float kLegendHeight = 14;  // the colour bar, pixels
+constexpr int kMapLegendSteps = 64;  // colours sampled along the map's colour bar
 const ImU32 kMeasureColour = IM_COL32(230, 20, 120, 255);
 const ImVec4 kErrorColour{0.75f, 0.1f, 0.1f, 1};
 const ImVec4 kGeneratedColour{0.85f, 0.55f, 0.05f, 1};  // amber: not measured
 
 ImU32 rgb(const frame::Rgb& c) { return ImGui::ColorConvertFloat4ToU32({c.r, c.g, c.b, 1}); }
+
+// A colour bar across the panel: the colours left to right, then the
+// labels of its two ends under it.
+void colour_bar(const std::vector<ImU32>& colours, const std::string& lo, const std::string& hi) {
+    const float w = ImGui::GetContentRegionAvail().x;
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const float step = w / static_cast<float>(std::max<size_t>(1, colours.size()));
+    for (size_t k = 0; k < colours.size(); ++k) {
+        const float x0 = p.x + step * static_cast<float>(k);
+        dl->AddRectFilled({x0, p.y}, {x0 + step + 0.5f, p.y + kLegendHeight}, colours[k]);
+    }
+    dl->AddRect(p, {p.x + w, p.y + kLegendHeight}, ImGui::GetColorU32(ImGuiCol_Border));
+    ImGui::Dummy({w, kLegendHeight});
+    if (lo.empty() && hi.empty()) return;
+    ImGui::TextUnformatted(lo.c_str());
+    ImGui::SameLine(std::max(0.f, w - ImGui::CalcTextSize(hi.c_str()).x));
+    ImGui::TextUnformatted(hi.c_str());
+}
 
 }  // namespace
 
@@ -41,9 +63,13 @@ void Viewer::draw_panels() {
         return;
     }
     if (show_panels_) {
-        const float top = ImGui::GetFrameHeight();
-        ImGui::SetNextWindowPos({8, top + 8}, ImGuiCond_FirstUseEver);
-        ImGui::SetNextWindowSize({kPanelWidth, 0}, ImGuiCond_FirstUseEver);
+        // The panels take the window's height (they scroll inside), and never
+        // more than it when the window shrinks.
+        const ImGuiViewport* vp = ImGui::GetMainViewport();
+        const float top = vp->WorkPos.y, room = std::max(kPanelMinHeight, vp->WorkSize.y - 2 * kPanelMargin);
+        ImGui::SetNextWindowPos({vp->WorkPos.x + kPanelMargin, top + kPanelMargin}, ImGuiCond_FirstUseEver);
+        ImGui::SetNextWindowSize({kPanelWidth, room}, ImGuiCond_FirstUseEver);
+        ImGui::SetNextWindowSizeConstraints({kPanelMinHeight, kPanelMinHeight}, {vp->WorkSize.x, room});
         ImGui::SetNextWindowCollapsed(scripted_, ImGuiCond_FirstUseEver);  // scripts click into the picture
         if (expand_panels_) ImGui::SetNextWindowCollapsed(false, ImGuiCond_Always), expand_panels_ = false;
         if (ImGui::Begin("ScaleTrotter")) {
@@ -409,22 +435,10 @@ void Viewer::panel_track() {
                                               std::string(level_name(frame_.track->level)).c_str(), frame_.track->covered, frame_.track->elements);
     else ImGui::TextWrapped("%s: not shown at this level", o.track->name.c_str());
     if (o.track && !o.map.empty() && !(frame_.track && frame_.track->colours)) {
-        const float w = ImGui::GetContentRegionAvail().x;
-        const ImVec2 p = ImGui::GetCursorScreenPos();
-        ImDrawList* dl = ImGui::GetWindowDrawList();
-        const float step = w / static_cast<float>(o.map.size());
-        for (size_t k = 0; k < o.map.size(); ++k) {
-            const float x0 = p.x + step * static_cast<float>(k);
-            dl->AddRectFilled({x0, p.y}, {x0 + step + 0.5f, p.y + kLegendHeight}, rgb(o.map[k]));
-        }
-        dl->AddRect(p, {p.x + w, p.y + kLegendHeight}, ImGui::GetColorU32(ImGuiCol_Border));
-        ImGui::Dummy({w, kLegendHeight});
-        if (frame_.track) {
-            ImGui::Text("%.3g", frame_.track->lo);
-            const std::string hi = fmt::format("{:.3g} {}", frame_.track->hi, frame_.track->unit);
-            ImGui::SameLine(std::max(0.f, w - ImGui::CalcTextSize(hi.c_str()).x));
-            ImGui::TextUnformatted(hi.c_str());
-        }
+        std::vector<ImU32> colours;
+        for (const auto& c : o.map) colours.push_back(rgb(c));
+        if (frame_.track) colour_bar(colours, fmt::format("{:.3g}", frame_.track->lo), fmt::format("{:.3g} {}", frame_.track->hi, frame_.track->unit));
+        else colour_bar(colours, "", "");
     } else if (frame_.track && frame_.track->colours) {
         ImGui::TextDisabled("a colour track: drawn in its own colours");
     }
@@ -490,6 +504,15 @@ void Viewer::panel_map() {
     } else if (map_hover_[0] >= 0 && !scripted_) {
         hover_map_cell(-1, -1);
     }
+    // The legend: distance in nm from near (0, bright) to far (the map's
+    // top, and beyond it the same colour); grey cells are empty bins.
+    std::vector<ImU32> colours;
+    for (int k = 0; k < kMapLegendSteps; ++k) {
+        const plot::Rgb8 c = cmap.at(1.0 - static_cast<double>(k) / (kMapLegendSteps - 1));
+        colours.push_back(IM_COL32(c.r, c.g, c.b, 255));
+    }
+    colour_bar(colours, "0 nm", fmt::format(">= {:.0f} nm", map_max_nm_));
+    ImGui::TextDisabled("grey: a bin without data");
 }
 
 // The measurement as a line between its two points in the view (and the
