@@ -36,6 +36,20 @@ const Genome& coarse() {
 
 double norm(Vec3 v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
 
+// Two genomes the same level by level: positions bit for bit, ranges,
+// parents, radii and bounds.
+void expect_same_levels(const Genome& a, const Genome& b) {
+    ASSERT_EQ(a.level_count, b.level_count);
+    for (int k = 0; k < a.level_count; ++k) {
+        ASSERT_EQ(a.levels[k].pos.size(), b.levels[k].pos.size());
+        EXPECT_EQ(0, std::memcmp(a.levels[k].pos.data(), b.levels[k].pos.data(), a.levels[k].pos.size() * sizeof(Vec3)));
+        EXPECT_EQ(a.levels[k].start, b.levels[k].start);
+        EXPECT_EQ(a.levels[k].parent, b.levels[k].parent);
+        EXPECT_EQ(a.levels[k].radius, b.levels[k].radius);
+        EXPECT_EQ(a.bounds[k].radius, b.bounds[k].radius);
+    }
+}
+
 }  // namespace
 
 TEST(Generator, MiniGenomeIsValidAndDiploid) {
@@ -212,16 +226,7 @@ TEST(Generator, InStepsTheSameGenomeAsGenerate) {
     }
     EXPECT_EQ(steps, a.chromosomes.size());
     EXPECT_DOUBLE_EQ(job.fraction(), 1.0);
-    const Genome b = job.finish();
-    ASSERT_EQ(a.level_count, b.level_count);
-    for (int k = 0; k < a.level_count; ++k) {
-        ASSERT_EQ(a.levels[k].pos.size(), b.levels[k].pos.size());
-        EXPECT_EQ(0, std::memcmp(a.levels[k].pos.data(), b.levels[k].pos.data(), a.levels[k].pos.size() * sizeof(Vec3)));
-        EXPECT_TRUE(std::equal(a.levels[k].start.begin(), a.levels[k].start.end(), b.levels[k].start.begin()));
-        EXPECT_TRUE(std::equal(a.levels[k].parent.begin(), a.levels[k].parent.end(), b.levels[k].parent.begin()));
-        EXPECT_TRUE(std::equal(a.levels[k].radius.begin(), a.levels[k].radius.end(), b.levels[k].radius.begin()));
-        EXPECT_TRUE(std::equal(a.bounds[k].radius.begin(), a.bounds[k].radius.end(), b.bounds[k].radius.begin()));
-    }
+    expect_same_levels(a, job.finish());
 }
 
 TEST(Generator, ChromosomesPlacedByASecondJobGiveTheSameGenome) {
@@ -255,16 +260,7 @@ TEST(Generator, ChromosomesPlacedByASecondJobGiveTheSameGenome) {
     EXPECT_EQ(by_placer, (a.chromosomes.size() + 1) / 2);
     EXPECT_DOUBLE_EQ(job.fraction(), 1.0);
     EXPECT_EQ(job.claim(), job.chromosomes());  // none left
-    const Genome b = job.finish();
-    ASSERT_EQ(a.level_count, b.level_count);
-    for (int k = 0; k < a.level_count; ++k) {
-        ASSERT_EQ(a.levels[k].pos.size(), b.levels[k].pos.size());
-        EXPECT_EQ(0, std::memcmp(a.levels[k].pos.data(), b.levels[k].pos.data(), a.levels[k].pos.size() * sizeof(Vec3)));
-        EXPECT_EQ(a.levels[k].start, b.levels[k].start);
-        EXPECT_EQ(a.levels[k].parent, b.levels[k].parent);
-        EXPECT_EQ(a.levels[k].radius, b.levels[k].radius);
-        EXPECT_EQ(a.bounds[k].radius, b.bounds[k].radius);
-    }
+    expect_same_levels(a, job.finish());
     // A placer holds no genome.
     synth::GenerationJob lone(o, {}, synth::GenerationJob::Role::Placer);
     EXPECT_THROW((void)lone.step(), std::logic_error);
