@@ -30,6 +30,7 @@ try {
   const canvas = await page.eval("[document.getElementById('view').width, document.getElementById('view').height]");
   console.log(`preset ${preset}, canvas ${canvas[0]}x${canvas[1]}`);
   console.log(`first frame: ${first} ms after navigation (module ${t.moduleMs.toFixed(0)} ms, generation ${t.generateMs.toFixed(0)} ms, ${t.helperChromosomes} chromosomes placed by the worker)`);
+  console.log(`timeline from the script's start: module ${t.moduleMs.toFixed(0)}, WebGL context ${t.initMs.toFixed(0)}, generation began ${t.generateBeganMs.toFixed(0)}, genome ready ${t.genomeReadyMs.toFixed(0)}, first frame ${t.firstFrameMs.toFixed(0)} ms; page waited for the worker ${(t.waitMs||0).toFixed(0)} ms`);
   const rows = [];
   for (const level of (process.env.ST_LEVELS || '0,1,2,3,4,5,6,7').split(',').map(Number)) {
     const r = await page.eval(`(async () => {

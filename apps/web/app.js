@@ -59,13 +59,37 @@ function setLoading(text) {
 const yieldTask = () => new Promise((r) => { const c = new MessageChannel(); c.port1.onmessage = () => r(); c.port2.postMessage(0); });
 const nextPaint = () => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
 
+// The compiled WebAssembly module (streamed where the server sends
+// application/wasm, from the bytes otherwise); rejects with the reason.
+let compiled = null;
+function compileModule() {
+  const url = 'scaletrotter.wasm';
+  const fromBytes = () => fetch(url).then((r) => {
+    if (!r.ok) throw new Error(`${url}: HTTP ${r.status}`);
+    return r.arrayBuffer();
+  }).then((b) => WebAssembly.compile(b));
+  if (!WebAssembly.compileStreaming) return fromBytes();
+  return WebAssembly.compileStreaming(fetch(url)).catch(fromBytes);
+}
+
 async function stStart() {
   const t0 = performance.now();
+  test.startMs0 = t0;
   const h = parseHash();
-  // The generation worker loads its module beside this one's.
+  // One compile of the module for this page and the generation worker.
+  compiled = compileModule();
   earlyHelper = startHelper(h.preset || 'human');
+  let failStart = null;
+  const failed = new Promise((_, reject) => { failStart = reject; });
+  const loading = createScaleTrotter({
+    print: (t) => test.log.push(t), printErr: (t) => test.log.push(t),
+    instantiateWasm: (imports, receive) => {
+      compiled.then((m) => WebAssembly.instantiate(m, imports).then((i) => receive(i, m))).catch(failStart);
+      return {};
+    },
+  });
   try {
-    M = await createScaleTrotter({ print: (t) => test.log.push(t), printErr: (t) => test.log.push(t) });
+    M = await Promise.race([loading, failed]);
   } catch (e) {
     setLoading('This browser could not start ScaleTrotter: ' + e);
     test.errors.push('module: ' + e);
@@ -74,6 +98,7 @@ async function stStart() {
   test.moduleMs = performance.now() - t0;
   bind();
   const err = ST.init('#view');
+  test.initMs = performance.now() - t0;
   if (err) { if (earlyHelper) earlyHelper.stop(); setLoading(err); test.errors.push(err); return; }
   fitCanvas();
   new ResizeObserver(fitCanvas).observe($('stage'));
@@ -130,17 +155,23 @@ async function finishGenome(making) {
       if (f < 0) { e = JSON.parse(ST.state()).error || 'the genome could not be made'; break; }
       bar.value = f;
       $('loadtext').textContent = `Making the built-in genome (${preset}) in the page: ${(100 * f).toFixed(0)}%`;
-      if (helper && ST.generate_waiting()) await helper.next(); else await yieldTask();
+      if (helper && ST.generate_waiting()) {
+        const w0 = performance.now();
+        await helper.next();
+        test.waitMs = (test.waitMs || 0) + performance.now() - w0;
+      } else await yieldTask();
       if (helper) await helper.drain();
     }
   }
   if (helper) helper.stop();
   test.generateMs = performance.now() - making.t;
+  test.generateBeganMs = making.t - (test.startMs0 || making.t);
   test.helperChromosomes = helper ? helper.placed : 0;
   bar.removeAttribute('value');
   setLoading('');
   if (e) showError(e);
   afterGenome();
+  test.genomeReadyMs = performance.now() - (test.startMs0 || 0);
 }
 
 // The worker's share: it is sent chromosomes this thread claims (enough at
@@ -193,7 +224,11 @@ function startHelper(preset) {
     wake();
   };
   w.onerror = (ev) => { ev.preventDefault(); fail(ev.message || 'worker error'); };
-  w.postMessage({ preset });
+  // The worker instantiates this page's compiled module (or, where a module
+  // cannot be sent, compiles its own).
+  compiled.then((module) => {
+    try { w.postMessage({ preset, module }); } catch (e) { w.postMessage({ preset }); }
+  }, (e) => fail('no module: ' + e));
   h.begin = () => { h.begun = true; feed(kHelperAhead); };
   // The browser hands this thread one worker message per task it yields:
   // take every result that came while it was stepping, so that the worker

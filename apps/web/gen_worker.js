@@ -1,5 +1,6 @@
 // The page's second core for making the built-in genome (app.js, startHelper):
-// its own copy of the module, with a Placer job of the same preset, places
+// its own instance of the module (the page's compiled module, sent with
+// the preset), with a Placer job of the same preset, places
 // the chromosomes the page sends (their finest level's positions, the bulk
 // of the work) and sends the positions back; the page copies them into its
 // genome. No GL and no page here.
@@ -11,7 +12,15 @@ onmessage = async (e) => {
   const m = e.data;
   try {
     if (m.preset !== undefined) {
-      ready = createScaleTrotter({ print: () => {}, printErr: () => {} }).then((M) => {
+      const opts = { print: () => {}, printErr: () => {} };
+      if (m.module) {
+        opts.instantiateWasm = (imports, receive) => {
+          WebAssembly.instantiate(m.module, imports).then((i) => receive(i, m.module),
+            (err) => postMessage({ error: 'module: ' + err }));
+          return {};
+        };
+      }
+      ready = createScaleTrotter(opts).then((M) => {
         const err = M.ccall('st_placer_start', 'string', ['string'], [m.preset]);
         if (err) throw new Error(err);
         return M;
