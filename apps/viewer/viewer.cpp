@@ -183,6 +183,7 @@ void Viewer::frame_loop() {
                 const bool first = !genome_;
                 renderer_.reset();
                 cache_ = std::make_unique<frame::FrameCache>();
+                indices_.reset(r->genome.get());  // waits for a build over the old genome
                 genome_ = std::move(r->genome);
                 genome_name_ = r->source;
                 try {
@@ -192,7 +193,6 @@ void Viewer::frame_loop() {
                     extras_->overlay.highlights.clear();
                 }
                 user_highlights_ = extras_->overlay.highlights;
-                for (auto& ix : indices_) ix.reset();
                 measure_first_.reset();
                 measurement_.reset();
                 neighbour_pick_.reset();
@@ -233,6 +233,7 @@ void Viewer::frame_loop() {
             last_input_ = now;  // a resize drag is motion
         }
         step_script();
+        if (indices_.take_finished() && neighbour_pick_) find_neighbours();
         if (nav_ && nav_->update(dt)) dirty_ = true;
         if (genome_ && renderer_ && fb_w_ >= 16 && fb_h_ >= 16) {
             try {
@@ -268,7 +269,7 @@ bool Viewer::moving() const {
 }
 
 bool Viewer::idle() const {
-    return !loader_.busy() && genome_ && nav_ && !moving() && frame_full_ && !dirty_ && drag_left_ == 0;
+    return !loader_.busy() && genome_ && nav_ && !moving() && frame_full_ && !dirty_ && drag_left_ == 0 && !indices_.busy();
 }
 
 void Viewer::render_view(bool full) {
@@ -574,8 +575,12 @@ void Viewer::find_neighbours() {
     if (!neighbour_pick_ || !genome_) return;
     const LevelId l = neighbour_pick_->level;
     try {
-        auto& index = indices_[static_cast<int>(l)];
-        if (!index) index = std::make_unique<query::SpatialIndex>(query::SpatialIndex::of_level(*genome_, l));
+        const query::SpatialIndex* index = indices_.get(l);
+        if (!index) {  // being built: find_neighbours() again when it is there
+            status_ = fmt::format("indexing the {} level for the neighbours (once per genome)...", level_name(l));
+            dirty_ = true;
+            return;
+        }
         query::NeighbourOptions o;
         o.radius_nm = radius_nm_;
         const query::RegionSet r = query::element_region(*genome_, *neighbour_pick_);

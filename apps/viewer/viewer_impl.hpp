@@ -19,6 +19,7 @@
 #include "core/app/navigator.hpp"
 #include "core/app/script.hpp"
 #include "core/frame/build_frame.hpp"
+#include "core/query/index_cache.hpp"
 #include "core/query/picks.hpp"
 #include "loader.hpp"
 #include "render/gl_context.hpp"
@@ -158,7 +159,7 @@ private:
     std::optional<query::Point3> neighbour_centre_;
     std::vector<query::NeighbourRow> neighbour_rows_;
     int64_t neighbour_count_ = -1;  // elements found, -1: none asked for
-    std::array<std::unique_ptr<query::SpatialIndex>, kLevelCount> indices_;  // per level, built on first use
+    query::IndexCache indices_;  // per level, built on first use off this thread (after genome_: destroyed first)
     std::vector<frame::HighlightRegion> user_highlights_;  // --highlight: kept under the tool's
     std::vector<frame::HighlightRegion> neighbour_highlights_;
     std::optional<query::CopyMap> map_;  // of the focus copy, when the panel has been opened

@@ -190,7 +190,8 @@ add_library(st_query STATIC
   query/distance.cpp
   query/neighbours.cpp
   query/maps.cpp
-  query/picks.cpp)
+  query/picks.cpp
+  query/index_cache.cpp)
 target_include_directories(st_query PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(st_query PUBLIC st_core st_app PRIVATE st_warnings fmt::fmt)
 st_core_library(st_query)

@@ -5,12 +5,15 @@
 #include "core/query/query.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 #include <cmath>
 #include <gtest/gtest.h>
 #include <numeric>
 #include <stdexcept>
 
 #include "core/analysis/genome_stats.hpp"
+#include "core/query/index_cache.hpp"
 #include "core/synth/generator.hpp"
 #include "core/synth/hilbert.hpp"
 #include "core/util/rng.hpp"
@@ -693,4 +696,43 @@ TEST(QueryRadial, GeneCountsOfATable) {
     double total = 0;
     for (const auto& [name, n] : gene_counts(builtin)) total += n;
     EXPECT_EQ(total, static_cast<double>(builtin.size()));
+}
+
+// --- the index cache (built off the caller's thread) -----------------------------
+
+TEST(QueryIndexCache, BuildsInTheBackgroundAndGivesTheSameIndex) {
+    const Genome& g = mini();
+    query::IndexCache cache;
+    EXPECT_THROW(cache.get(LevelId::Fiber), std::logic_error);  // no genome yet
+    cache.reset(&g);
+    const query::SpatialIndex* ix = cache.get(LevelId::Nucleosome);
+    // The first call starts the build on its own thread and returns at once.
+    EXPECT_EQ(ix, nullptr);
+    const auto t0 = std::chrono::steady_clock::now();
+    unsigned finished = 0;
+    while (!(finished & (1u << static_cast<int>(LevelId::Nucleosome)))) {
+        finished |= cache.take_finished();
+        ASSERT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(120));
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    EXPECT_FALSE(cache.busy());
+    ix = cache.get(LevelId::Nucleosome);
+    ASSERT_NE(ix, nullptr);
+    EXPECT_EQ(cache.get(LevelId::Nucleosome), ix);  // kept
+    EXPECT_EQ(cache.take_finished(), 0u);           // reported once
+    // The same index as one built here.
+    const query::SpatialIndex direct = query::SpatialIndex::of_level(g, LevelId::Nucleosome);
+    ASSERT_EQ(ix->size(), direct.size());
+    EXPECT_EQ(ix->cell_nm(), direct.cell_nm());
+    const Vec3 p = g.level(LevelId::Nucleosome).pos[g.level(LevelId::Nucleosome).size() / 3];
+    EXPECT_EQ(ix->within(p, 60), direct.within(p, 60));
+    EXPECT_FALSE(ix->within(p, 60).empty());
+    // A level the genome lacks is an error, not a build.
+    Genome coarse = chain_genome({{"chrA", 0, straight(10)}});
+    cache.reset(&coarse);
+    EXPECT_THROW(cache.get(LevelId::Nucleosome), std::invalid_argument);
+    EXPECT_EQ(cache.get(LevelId::Chromosome), nullptr);
+    cache.reset(&g);  // waits for the chromosome level's build of `coarse`
+    EXPECT_FALSE(cache.busy());
+    EXPECT_EQ(cache.take_finished(), 0u);
 }
