@@ -64,7 +64,7 @@ try {
   }
   const errors = [...page.consoleErrors, ...(await page.eval('scaletrotter.test.errors'))];
   console.log(`console errors: ${errors.length ? errors.join(' | ') : 'none'}`);
-  console.log(`WebAssembly heap at the end (the peak): ${(rows[rows.length - 1].heap_mb).toFixed(0)} MiB`);
+  console.log(`WebAssembly heap at the end (the peak): ${(rows[rows.length - 1].heap_mb).toFixed(0)} MiB; the generation worker's heap at its largest ${((t.workerHeapBytes || 0) / 1048576).toFixed(0)} MiB (freed when the genome is made)`);
 } finally {
   await page.close();
   server.kill();

@@ -215,6 +215,7 @@ function startHelper(preset) {
     if (m.ready) { ready(); return; }
     if (h.failed) return;
     h.out.delete(m.t);
+    test.workerHeapBytes = Math.max(test.workerHeapBytes || 0, m.heap || 0);
     const ptr = ST.generate_slot(m.t);
     if (ST.generate_slot_bytes(m.t) !== m.bytes.byteLength) { fail(`chromosome ${m.t}: wrong size`); return; }
     M.HEAPU8.set(new Uint8Array(m.bytes), ptr);  // after generate_slot: the heap may have grown

@@ -34,7 +34,7 @@ onmessage = async (e) => {
     if (!ptr) throw new Error(M.ccall('st_placer_error', 'string', [], []));
     const n = M.ccall('st_placer_bytes', 'number', [], []);
     const bytes = M.HEAPU8.slice(ptr, ptr + n);
-    postMessage({ t: m.t, bytes: bytes.buffer }, [bytes.buffer]);
+    postMessage({ t: m.t, bytes: bytes.buffer, heap: M.HEAPU8.length }, [bytes.buffer]);
   } catch (err) {
     postMessage({ error: String((err && err.message) || err), t: m.t });
   }
