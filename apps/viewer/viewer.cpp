@@ -578,8 +578,7 @@ void Viewer::find_neighbours() {
         const query::SpatialIndex* index = indices_.get(l);
         if (!index) {  // being built: find_neighbours() again when it is there
             status_ = fmt::format("indexing the {} level for the neighbours (once per genome)...", level_name(l));
-            dirty_ = true;
-            return;
+            return;  // the panels show the status; the view has nothing new to draw
         }
         query::NeighbourOptions o;
         o.radius_nm = radius_nm_;

@@ -74,7 +74,7 @@ function compileModule() {
 
 async function stStart() {
   const t0 = performance.now();
-  test.startMs0 = t0;
+  test.startMs = t0;  // the timeline's origin (test.*Ms)
   const h = parseHash();
   // One compile of the module for this page and the generation worker.
   compiled = compileModule();
@@ -116,7 +116,6 @@ async function stStart() {
   }
   requestAnimationFrame(loop);
   test.firstFrameMs = null;
-  test.startMs = t0;
   window.scaletrotter.resolveReady();
   if (h.script) runScriptUrl(h.script);
 }
@@ -165,13 +164,13 @@ async function finishGenome(making) {
   }
   if (helper) helper.stop();
   test.generateMs = performance.now() - making.t;
-  test.generateBeganMs = making.t - (test.startMs0 || making.t);
+  test.generateBeganMs = making.t - (test.startMs || making.t);
   test.helperChromosomes = helper ? helper.placed : 0;
   bar.removeAttribute('value');
   setLoading('');
   if (e) showError(e);
   afterGenome();
-  test.genomeReadyMs = performance.now() - (test.startMs0 || 0);
+  test.genomeReadyMs = performance.now() - (test.startMs || 0);
 }
 
 // The worker's share: it is sent chromosomes this thread claims (enough at

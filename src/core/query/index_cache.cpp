@@ -16,15 +16,8 @@ constexpr bool kThreads = true;
 #endif
 }  // namespace
 
-IndexCache::~IndexCache() {
-    for (auto& b : building_)
-        if (b.valid()) b.wait();
-}
-
 void IndexCache::reset(const Genome* g) {
-    for (auto& b : building_)
-        if (b.valid()) b.wait();
-    building_ = {};
+    building_ = {};  // a future of std::async waits for its build when dropped
     for (auto& r : ready_) r.reset();
     errors_ = {};
     finished_ = 0;

@@ -18,7 +18,7 @@ namespace st::query {
 class IndexCache {
 public:
     IndexCache() = default;
-    ~IndexCache();  // waits for a build in flight
+    ~IndexCache() = default;  // waits for a build in flight (std::async's future does)
     IndexCache(const IndexCache&) = delete;
     IndexCache& operator=(const IndexCache&) = delete;
 
