@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <utility>
 #include <unistd.h>
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -265,7 +266,7 @@ void Viewer::frame_loop() {
 bool Viewer::moving() const {
     if (!nav_) return false;
     const double since = std::chrono::duration<double>(Clock::now() - last_input_).count();
-    return nav_->animating() || (input_ && input_->dragging()) || since < app::kSettleSeconds || slider_active_;
+    return nav_->animating() || (input_ && input_->dragging()) || app::settling(since, released_at_ == last_input_, full_ms_) || slider_active_;
 }
 
 bool Viewer::idle() const {
@@ -292,6 +293,7 @@ void Viewer::render_view(bool full) {
     build_ms_ = std::chrono::duration<double, std::milli>(t1 - t0).count();
     frame_ms_ = std::chrono::duration<double, std::milli>(t2 - t0).count();
     frame_times_.push_back(frame_ms_);
+    if (full) full_ms_ = frame_ms_;
     if (!full) motion_.adapt(frame_ms_);  // the next motion frame's resolution (fragment work follows the pixels)
     if (frame_times_.size() > kFrameTimesKept) frame_times_.pop_front();
     spheres_ = stats.spheres;
@@ -331,13 +333,17 @@ void Viewer::update_hover() {
     }
     if (!cursor_moved_) return;
     cursor_moved_ = false;
+    // The first pick after a drag is let go is made in the full frame that
+    // followed: a new highlight there may be drawn at full quality again
+    // (the view is still) rather than first in a motion frame.
+    const bool quiet = app::highlight_at_full_quality(std::exchange(pick_after_release_, false) && released_at_ == last_input_ && frame_full_, full_ms_);
     const auto hit = pick_at(cursor_x_, cursor_y_);
     const auto t = nav_->click_target(*genome_, hit);
     hover_ = app::describe(*genome_, hit, genes_->fits(genome_->assembly) ? genes_ : nullptr, opt_.view.template_file.empty());
     if (!same_target(t, hover_target_)) {
         hover_target_ = t;
         dirty_ = true;
-        last_input_ = Clock::now();  // redrawn quickly first, then at full quality
+        if (!quiet) last_input_ = Clock::now();  // redrawn quickly first, then at full quality
     }
 }
 
@@ -362,12 +368,14 @@ void Viewer::on_button(int button, int action, int) {
                                                                : app::Button::Middle;
     double x = 0, y = 0;
     glfwGetCursorPos(win_, &x, &y);
+    last_input_ = Clock::now();
     if (action == GLFW_PRESS) {
         input_->press(b, x, y);
-    } else if (auto a = input_->release(b, x, y, *genome_, params_)) {
-        handle(*a);
+    } else {
+        if (auto a = input_->release(b, x, y, *genome_, params_)) handle(*a);
+        released_at_ = last_input_;  // the drag is over: the full frame need not wait
+        pick_after_release_ = true;
     }
-    last_input_ = Clock::now();
     dirty_ = true;
 }
 
@@ -664,8 +672,12 @@ void Viewer::step_script() {
         const double u = 1.0 - static_cast<double>(drag_left_ - 1) / drag_.steps;
         const double x = drag_.x + (drag_.x1 - drag_.x) * u, y = drag_.y + (drag_.y1 - drag_.y) * u;
         on_cursor(x, y);
-        if (--drag_left_ == 0) input_->release(drag_.button, drag_.x1, drag_.y1, *genome_, params_);
         last_input_ = now;
+        if (--drag_left_ == 0) {
+            input_->release(drag_.button, drag_.x1, drag_.y1, *genome_, params_);
+            released_at_ = now;
+            pick_after_release_ = true;
+        }
         dirty_ = true;
         return;
     }

@@ -130,6 +130,9 @@ private:
     uint64_t spheres_ = 0;
     std::deque<double> frame_times_;  // ms, the last frames drawn
     Clock::time_point last_input_ = Clock::now(), last_tick_ = Clock::now();
+    Clock::time_point released_at_{};  // of the last button let go (== last_input_: nothing since)
+    bool pick_after_release_ = false;  // the next hover pick is the first since then
+    double full_ms_ = 1e9;             // what the last full frame took (none yet: slow)
     double cursor_x_ = -1, cursor_y_ = -1;
     bool cursor_moved_ = false;
     std::optional<app::ClickTarget> hover_target_;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <nlohmann/json.hpp>
 
 #include "core/app/search.hpp"
@@ -162,7 +163,7 @@ void WebApp::resize(int width_px, int height_px, double css_per_px) {
 bool WebApp::moving() const {
     if (!nav_) return false;
     const double since = std::chrono::duration<double>(Clock::now() - last_input_).count();
-    return nav_->animating() || (input_ && input_->dragging()) || since < app::kSettleSeconds;
+    return nav_->animating() || (input_ && input_->dragging()) || app::settling(since, released_at_ == last_input_, full_ms_);
 }
 
 bool WebApp::tick() {
@@ -252,12 +253,17 @@ void WebApp::update_hover() {
     }
     if (!cursor_moved_) return;
     cursor_moved_ = false;
+    // The first pick after a drag is let go is made in the full frame that
+    // followed: a new highlight there may be drawn at full quality again
+    // (the view is still) rather than first in a motion frame.
+    const bool quiet = app::highlight_at_full_quality(std::exchange(pick_after_release_, false) && released_at_ == last_input_ && frame_full_, full_ms_);
     const auto hit = pick_at(cursor_x_, cursor_y_);
     const auto t = nav_->click_target(*genome_, hit);
     hover_ = app::describe(*genome_, hit, genes_->fits(genome_->assembly) ? genes_ : nullptr, true);
     if (!same_target(t, hover_target_)) {
         hover_target_ = t;
-        touch();
+        dirty_ = true;
+        if (!quiet) last_input_ = Clock::now();  // redrawn quickly first, then at full quality
     }
 }
 
@@ -281,9 +287,13 @@ void WebApp::mouse_button(int button, bool down, double x, double y) {
     const app::Button b = button == 0 ? app::Button::Left : button == 2 ? app::Button::Right : app::Button::Middle;
     x /= css_per_px_;
     y /= css_per_px_;
-    if (down) input_->press(b, x, y);
-    else if (auto a = input_->release(b, x, y, *genome_, params_)) handle(*a);
     touch();
+    if (down) input_->press(b, x, y);
+    else {
+        if (auto a = input_->release(b, x, y, *genome_, params_)) handle(*a);
+        released_at_ = last_input_;  // the drag is over: the full frame need not wait
+        pick_after_release_ = true;
+    }
 }
 
 void WebApp::wheel(double notches, bool shift) {

@@ -153,6 +153,8 @@ private:
     int frame_w_ = 0, frame_h_ = 0;
     uint64_t spheres_ = 0, frames_ = 0;
     Clock::time_point last_input_ = Clock::now(), last_tick_ = Clock::now(), last_motion_{};
+    Clock::time_point released_at_{};  // of the last button let go (== last_input_: nothing since)
+    bool pick_after_release_ = false;  // the next hover pick is the first since then
     double cursor_x_ = -1, cursor_y_ = -1;  // device pixels
     bool cursor_moved_ = false;
     std::optional<app::ClickTarget> hover_target_;
