@@ -31,8 +31,9 @@ for level in 0 1 2 3 4 5 6 7; do
     (if ($t | length) > 0 then $t[(($t | length) / 2 | floor)] else 0 end) as $med |
     ([range(1; $m | length) as $i | $m[$i].at_s - $m[$i - 1].at_s] | sort) as $d |
     (if ($d | length) > 0 then $d[(($d | length) / 2 | floor)] * 1000 else 0 end) as $gap |
-    ([.[] | select(.full)] | first) as $f |
-    ([.[] | select(.full)] | last) as $z |
+    (. as $all | ([range(0; length) | select($all[.].full | not)] | last) as $lm | $all[(($lm // -1) + 1):]) as $after |
+    ($after | first) as $f |
+    ($after | last) as $z |
     "| \($l) | \($m | length) | \($med | . * 10 | round / 10) | \($gap | . * 10 | round / 10) | \(if $gap > 0 then (1000 / $gap | . * 10 | round / 10) else "-" end) | \(if ($m | length) > 0 then "\($m | last | .width)x\($m | last | .height)" else "-" end) | \(if $f then ($f.since_input_s * 1000 | round) else "-" end) | \(if $f then (($z.at_s - $f.at_s + $f.since_input_s) * 1000 | round) else "-" end) |"
   ' "$out/level_$level.json"
 done

@@ -1,6 +1,7 @@
 // Shades one layer and blends it over what is drawn: 3D (diffuse light and
 // SSAO) mixed with flat by the flattening, the mask that keeps the layer
-// inside its parents' screen area in the layer below, and the outline.
+// inside its parents' screen area in the layer below, the outline, and the
+// highlight (ids drawn lighter: a new one needs no new geometry).
 in vec2 v_uv;
 uniform sampler2D u_albedo;
 uniform sampler2D u_normal;
@@ -16,6 +17,10 @@ uniform float u_flatten;
 uniform float u_opacity;
 uniform float u_ao_strength;
 uniform vec3 u_outline_colour;
+const int kMaxHighlightRanges = 16;      // frame::kMaxHighlightRanges
+uniform uvec2 u_highlight_ids[kMaxHighlightRanges];  // [begin, end) of ids drawn lighter
+uniform int u_highlight_ranges;
+uniform float u_highlight_amount;
 out vec4 o_colour;
 
 void main() {
@@ -42,6 +47,16 @@ void main() {
         if (below.x != ids.y) {
             if (u_mask_strength >= 1.0) discard;
             coverage = 1.0 - u_mask_strength;
+        }
+    }
+    if (u_highlight_ranges > 0) {
+        uint id = texelFetch(u_ids, px, 0).x;
+        for (int i = 0; i < kMaxHighlightRanges; ++i) {
+            if (i >= u_highlight_ranges) break;
+            if (id >= u_highlight_ids[i].x && id < u_highlight_ids[i].y) {
+                alb.rgb = mix(alb.rgb, vec3(1.0), u_highlight_amount);
+                break;
+            }
         }
     }
     vec3 n = normalize(texelFetch(u_normal, px, 0).xyz * 2.0 - 1.0);

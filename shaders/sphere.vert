@@ -19,8 +19,6 @@ uniform int u_colouring_to;
 uniform float u_colour_mix;
 uniform vec3 u_single;
 uniform vec3 u_palette[128]; // 2 per chromosome: its colour, its alternate-locus shade
-uniform uvec2 u_highlight;  // [begin, end) of ids drawn lighter
-uniform float u_highlight_amount;
 uniform uvec2 u_scope;      // [begin, end) of block indices of the scope (for the end fade)
 uniform float u_fade;       // elements over which each end fades (0: none)
 uniform float u_draw_alpha; // coverage of the whole draw
@@ -56,7 +54,6 @@ void main() {
     vec3 col = colour_for(u_colouring, a_ids.y);
     if (u_colour_mix > 0.0) col = mix(col, colour_for(u_colouring_to, a_ids.y), u_colour_mix);  // only while colours change
     if ((a_ids.y & 0x1000000u) != 0u) col = u_palette[(a_ids.y & 0xFFFFu) % 128u];  // highlighted (--highlight): at every level
-    if (id >= u_highlight.x && id < u_highlight.y) col = mix(col, vec3(1.0), u_highlight_amount);
     float alpha = u_draw_alpha;
     if (u_fade > 0.0) {
         uint at = u_fade_by_parent ? a_ids.x : index;

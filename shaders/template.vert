@@ -37,8 +37,6 @@ uniform float u_radius_scale;
 uniform bool u_points;         // this draw: one point per sphere (else six vertices per sphere)
 uniform float u_point_limit;   // largest sprite in pixels; 0: no point draw, every sphere a quad
 uniform vec2 u_viewport;       // pixels
-uniform uvec2 u_highlight;     // [begin, end) of nucleosomes drawn lighter (the next focus under the cursor)
-uniform float u_highlight_amount;
 
 #include "impostor.glsl"
 
@@ -86,7 +84,6 @@ void main() {
         float from_start = float(a_ids.x - u_scope.x), to_end = float(u_scope.y - 1u - a_ids.x);
         alpha *= smoothstep(0.0, u_fade, from_start) * smoothstep(0.0, u_fade, to_end);
     }
-    if (a_ids.x >= u_highlight.x && a_ids.x < u_highlight.y) col = mix(col, vec3(1.0), u_highlight_amount);
     v_colour = vec4(col, alpha);
     uint local_nuc = a_ids.x - u_scope.x;
     uint own = u_id_base + local_nuc * u_items + uint(item);

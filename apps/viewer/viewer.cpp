@@ -15,7 +15,6 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
-#include <utility>
 #include <unistd.h>
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -52,6 +51,18 @@ double resident_mb() {
     const int n = std::fscanf(f, "%ld %ld", &pages, &resident);
     std::fclose(f);
     return n == 2 ? static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0) : 0;
+}
+
+// The C heap as glibc sees it: in use, free inside it, and mapped on its own (MB).
+std::string heap_summary() {
+#if defined(__GLIBC__)
+    const struct mallinfo2 m = mallinfo2();
+    constexpr double kMb = 1024.0 * 1024.0;
+    return fmt::format("; heap in use {:.1f} MB, free in the heap {:.1f} MB, of it mmapped {:.1f} MB", static_cast<double>(m.uordblks + m.hblkhd) / kMb,
+                       static_cast<double>(m.fordblks) / kMb, static_cast<double>(m.hblkhd) / kMb);
+#else
+    return "";
+#endif
 }
 
 Viewer* self(GLFWwindow* w) { return static_cast<Viewer*>(glfwGetWindowUserPointer(w)); }
@@ -266,7 +277,7 @@ void Viewer::frame_loop() {
 bool Viewer::moving() const {
     if (!nav_) return false;
     const double since = std::chrono::duration<double>(Clock::now() - last_input_).count();
-    return nav_->animating() || (input_ && input_->dragging()) || app::settling(since, released_at_ == last_input_, full_ms_) || slider_active_;
+    return nav_->animating() || (input_ && input_->dragging()) || app::settling(since, released_at_ == last_input_) || slider_active_;
 }
 
 bool Viewer::idle() const {
@@ -293,7 +304,6 @@ void Viewer::render_view(bool full) {
     build_ms_ = std::chrono::duration<double, std::milli>(t1 - t0).count();
     frame_ms_ = std::chrono::duration<double, std::milli>(t2 - t0).count();
     frame_times_.push_back(frame_ms_);
-    if (full) full_ms_ = frame_ms_;
     if (!full) motion_.adapt(frame_ms_);  // the next motion frame's resolution (fragment work follows the pixels)
     if (frame_times_.size() > kFrameTimesKept) frame_times_.pop_front();
     spheres_ = stats.spheres;
@@ -311,6 +321,14 @@ void Viewer::render_view(bool full) {
         malloc_trim(0);
 #endif
     }
+}
+
+void Viewer::note_recomposite() {
+    const auto now = Clock::now();
+    frame_times_.push_back(frame_ms_);
+    if (frame_times_.size() > kFrameTimesKept) frame_times_.pop_front();
+    frames_.push_back({std::chrono::duration<double>(now - started_).count(), frame_ms_, std::chrono::duration<double>(now - last_input_).count(),
+                       frame_full_, renderer_->width(), renderer_->height()});
 }
 
 frame::PickResult Viewer::pick_at(double x, double y) {
@@ -333,18 +351,31 @@ void Viewer::update_hover() {
     }
     if (!cursor_moved_) return;
     cursor_moved_ = false;
-    // The first pick after a drag is let go is made in the full frame that
-    // followed: a new highlight there may be drawn at full quality again
-    // (the view is still) rather than first in a motion frame.
-    const bool quiet = app::highlight_at_full_quality(std::exchange(pick_after_release_, false) && released_at_ == last_input_ && frame_full_, full_ms_);
     const auto hit = pick_at(cursor_x_, cursor_y_);
     const auto t = nav_->click_target(*genome_, hit);
     hover_ = app::describe(*genome_, hit, genes_->fits(genome_->assembly) ? genes_ : nullptr, opt_.view.template_file.empty());
     if (!same_target(t, hover_target_)) {
         hover_target_ = t;
-        dirty_ = true;
-        if (!quiet) last_input_ = Clock::now();  // redrawn quickly first, then at full quality
+        rehighlight();
     }
+}
+
+// A new highlight: while the view moves (or a frame is due) the next frame
+// has it; on a still view the last frame is shaded again with it (no new
+// geometry: SSAO and the composite, tens of ms at any level).
+void Viewer::rehighlight() {
+    if (moving() || dirty_ || !have_frame_ || !frame_full_) {
+        dirty_ = true;
+        return;
+    }
+    plan::RenderPlan p = nav_->plan(*genome_, params_);
+    if (hover_target_) app::Navigator::highlight(p, *genome_, *hover_target_, kHoverHighlight);
+    frame::set_highlight(frame_, p);
+    const auto t0 = Clock::now();
+    renderer_->recomposite(frame_);
+    glFinish();
+    frame_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    note_recomposite();
 }
 
 void Viewer::on_cursor(double x, double y) {
@@ -374,7 +405,6 @@ void Viewer::on_button(int button, int action, int) {
     } else {
         if (auto a = input_->release(b, x, y, *genome_, params_)) handle(*a);
         released_at_ = last_input_;  // the drag is over: the full frame need not wait
-        pick_after_release_ = true;
     }
     dirty_ = true;
 }
@@ -676,7 +706,6 @@ void Viewer::step_script() {
         if (--drag_left_ == 0) {
             input_->release(drag_.button, drag_.x1, drag_.y1, *genome_, params_);
             released_at_ = now;
-            pick_after_release_ = true;
         }
         dirty_ = true;
         return;
@@ -750,9 +779,9 @@ void Viewer::step_script() {
             case Op::LogMemory: {
                 const double rss = resident_mb();
                 if (s.op == Op::MarkMemory) rss_marked_mb_ = rss;
-                spdlog::info("script line {}: resident memory {:.1f} MB (frame cache {:.1f} MB in {} entries, GPU {:.1f} MB)", s.line, rss,
+                spdlog::info("script line {}: resident memory {:.1f} MB (frame cache {:.1f} MB in {} entries, GPU {:.1f} MB{})", s.line, rss,
                              cache_ ? static_cast<double>(cache_->bytes()) / (1 << 20) : 0.0, cache_ ? cache_->entries() : 0,
-                             renderer_ ? static_cast<double>(renderer_->gpu_stats().bytes) / (1 << 20) : 0.0);
+                             renderer_ ? static_cast<double>(renderer_->gpu_stats().bytes) / (1 << 20) : 0.0, heap_summary());
                 break;
             }
             case Op::Expect: {

@@ -62,6 +62,8 @@ private:
     void apply_loaded();
     void render_view(bool full);
     void update_hover();
+    void rehighlight();
+    void note_recomposite();  // a frame record for a recomposite (the viewer's frame times)
     frame::PickResult pick_at(double x, double y);
     void handle(const app::AppAction& a);
     void open_file(const std::string& path);
@@ -131,8 +133,6 @@ private:
     std::deque<double> frame_times_;  // ms, the last frames drawn
     Clock::time_point last_input_ = Clock::now(), last_tick_ = Clock::now();
     Clock::time_point released_at_{};  // of the last button let go (== last_input_: nothing since)
-    bool pick_after_release_ = false;  // the next hover pick is the first since then
-    double full_ms_ = 1e9;             // what the last full frame took (none yet: slow)
     double cursor_x_ = -1, cursor_y_ = -1;
     bool cursor_moved_ = false;
     std::optional<app::ClickTarget> hover_target_;

@@ -163,7 +163,7 @@ void WebApp::resize(int width_px, int height_px, double css_per_px) {
 bool WebApp::moving() const {
     if (!nav_) return false;
     const double since = std::chrono::duration<double>(Clock::now() - last_input_).count();
-    return nav_->animating() || (input_ && input_->dragging()) || app::settling(since, released_at_ == last_input_, full_ms_);
+    return nav_->animating() || (input_ && input_->dragging()) || app::settling(since, released_at_ == last_input_);
 }
 
 bool WebApp::tick() {
@@ -182,6 +182,7 @@ bool WebApp::tick() {
         }
         else if (!mv && (dirty_ || !frame_full_)) render_view(true), drew = true;
         update_hover();
+        drew = std::exchange(recomposited_, false) || drew;  // a new highlight shaded into the last frame
     } catch (const std::exception& e) {
         error_ = fmt::format("drawing failed: {}", e.what());
         dirty_ = false;
@@ -234,6 +235,11 @@ void WebApp::render_view(bool full) {
     scale_history_.push_back(p.scale);
 }
 
+void WebApp::note_recomposite() {
+    ++frames_;
+    recomposited_ = true;
+}
+
 frame::PickResult WebApp::pick_at(double x, double y) {
     if (!have_frame_ || !renderer_ || width_ <= 0 || height_ <= 0) return {};
     const double sx = static_cast<double>(renderer_->width()) / width_, sy = static_cast<double>(renderer_->height()) / height_;
@@ -253,18 +259,31 @@ void WebApp::update_hover() {
     }
     if (!cursor_moved_) return;
     cursor_moved_ = false;
-    // The first pick after a drag is let go is made in the full frame that
-    // followed: a new highlight there may be drawn at full quality again
-    // (the view is still) rather than first in a motion frame.
-    const bool quiet = app::highlight_at_full_quality(std::exchange(pick_after_release_, false) && released_at_ == last_input_ && frame_full_, full_ms_);
     const auto hit = pick_at(cursor_x_, cursor_y_);
     const auto t = nav_->click_target(*genome_, hit);
     hover_ = app::describe(*genome_, hit, genes_->fits(genome_->assembly) ? genes_ : nullptr, true);
     if (!same_target(t, hover_target_)) {
         hover_target_ = t;
-        dirty_ = true;
-        if (!quiet) last_input_ = Clock::now();  // redrawn quickly first, then at full quality
+        rehighlight();
     }
+}
+
+// A new highlight: while the view moves (or a frame is due) the next frame
+// has it; on a still view the last frame is shaded again with it (no new
+// geometry: SSAO and the composite, tens of ms at any level).
+void WebApp::rehighlight() {
+    if (moving() || dirty_ || !have_frame_ || !frame_full_) {
+        dirty_ = true;
+        return;
+    }
+    plan::RenderPlan p = nav_->plan(*genome_, params_);
+    if (hover_target_) app::Navigator::highlight(p, *genome_, *hover_target_, kHoverHighlight);
+    frame::set_highlight(frame_, p);
+    const auto t0 = Clock::now();
+    renderer_->recomposite(frame_);
+    glFinish();
+    frame_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    note_recomposite();
 }
 
 void WebApp::mouse_move(double x, double y) {
@@ -292,7 +311,6 @@ void WebApp::mouse_button(int button, bool down, double x, double y) {
     else {
         if (auto a = input_->release(b, x, y, *genome_, params_)) handle(*a);
         released_at_ = last_input_;  // the drag is over: the full frame need not wait
-        pick_after_release_ = true;
     }
 }
 

@@ -126,6 +126,8 @@ private:
     void adapt_motion(Clock::time_point now);
     frame::PickResult pick_at(double x, double y);
     void update_hover();
+    void rehighlight();
+    void note_recomposite();  // a frame record for a recomposite (the viewer's frame times)
     void handle(const app::AppAction& a);
     bool moving() const;
     app::ViewState view_state() const;
@@ -154,7 +156,7 @@ private:
     uint64_t spheres_ = 0, frames_ = 0;
     Clock::time_point last_input_ = Clock::now(), last_tick_ = Clock::now(), last_motion_{};
     Clock::time_point released_at_{};  // of the last button let go (== last_input_: nothing since)
-    bool pick_after_release_ = false;  // the next hover pick is the first since then
+    bool recomposited_ = false;        // the last frame was shaded again this tick: present it
     double cursor_x_ = -1, cursor_y_ = -1;  // device pixels
     bool cursor_moved_ = false;
     std::optional<app::ClickTarget> hover_target_;

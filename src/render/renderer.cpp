@@ -108,6 +108,15 @@ struct Renderer::Impl {
         stats.spheres += spheres.draw(f.view, l, f.theme, gpu, stats.draws);
         stats.spheres += templates.draw(f.view, l, f.theme, gpu, stats.draws);
         mark(stats, kPassSpheres);
+        shade_layer(f, li, stats);
+    }
+
+    // SSAO and the composite of layer li from its G-buffer (drawn by
+    // draw_layer, this frame or, for Renderer::recomposite, the last).
+    void shade_layer(const frame::Frame& f, size_t li, FrameStats& stats) {
+        const frame::Layer& l = f.layers[li];
+        const LayerTarget& g = targets->layer(li);
+        const GlRect cleared = drawn[li];
         glEnable(GL_SCISSOR_TEST);
         glDisable(GL_DEPTH_TEST);
         screen.bind();
@@ -174,6 +183,25 @@ FrameStats Renderer::draw(const frame::Frame& f) {
     m.gpu.end_frame();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     check_gl("frame");
+    m.mark(stats, kPassOther);
+    return stats;
+}
+
+FrameStats Renderer::recomposite(const frame::Frame& f) {
+    Impl& m = *impl_;
+    if (f.view.width != width() || f.view.height != height() || f.layers.size() != m.last_layers)
+        throw std::logic_error("recomposite: not the geometry of the last frame drawn");
+    FrameStats stats;
+    m.t0 = std::chrono::steady_clock::now();
+    glViewport(0, 0, width(), height());
+    glBindFramebuffer(GL_FRAMEBUFFER, m.targets->frame_fbo());
+    glClearColor(f.theme.background.r, f.theme.background.g, f.theme.background.b, 1);
+    glDisable(GL_SCISSOR_TEST);
+    glClear(GL_COLOR_BUFFER_BIT);
+    for (size_t li = 0; li < f.layers.size(); ++li) m.shade_layer(f, li, stats);
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    check_gl("recomposite");
     m.mark(stats, kPassOther);
     return stats;
 }

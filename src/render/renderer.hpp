@@ -49,6 +49,11 @@ public:
     void resize(frame::Viewport viewport);
     // Draws one frame (whose viewport must be the renderer's); throws GlError on any GL error.
     FrameStats draw(const frame::Frame& f);
+    // Shades and composites the last frame's layers again (SSAO, lighting,
+    // the highlight) from their G-buffers, with f's shading parameters: for
+    // a frame whose geometry is the last one's and whose highlight changed
+    // (frame::set_highlight). Throws std::logic_error for another geometry.
+    FrameStats recomposite(const frame::Frame& f);
     Image read_image();
     // The same into `out`, reusing its memory (a tour or a viewer reads every
     // frame: fresh 4 MB buffers each time cost this VM a page fault per 4 KB).

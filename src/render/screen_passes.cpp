@@ -1,6 +1,7 @@
 #include "render/screen_passes.hpp"
 
 #include <algorithm>
+#include <array>
 
 namespace st::render {
 namespace {
@@ -49,7 +50,8 @@ CompositePass::CompositePass(GlApi api)
       ao_(prog_.uniform("u_ao")), ids_(prog_.uniform("u_ids")), mask_ids_(prog_.uniform("u_mask_ids")), mask_rect_(prog_.uniform("u_mask_rect")),
       use_ao_(prog_.uniform("u_use_ao")), masked_(prog_.uniform("u_masked")), mask_strength_(prog_.uniform("u_mask_strength")), flatten_(prog_.uniform("u_flatten")),
       opacity_(prog_.uniform("u_opacity")), ao_strength_(prog_.uniform("u_ao_strength")), outline_(prog_.uniform("u_outline")),
-      outline_colour_(prog_.uniform("u_outline_colour")) {}
+      outline_colour_(prog_.uniform("u_outline_colour")), highlight_ids_(prog_.uniform("u_highlight_ids")),
+      highlight_ranges_(prog_.uniform("u_highlight_ranges")), highlight_amount_(prog_.uniform("u_highlight_amount")) {}
 
 void CompositePass::draw(const frame::Layer& l, const frame::Theme& t, const LayerTarget& g, GLuint ao_texture,
                          const LayerTarget* mask, GlRect mask_valid) {
@@ -68,6 +70,12 @@ void CompositePass::draw(const frame::Layer& l, const frame::Theme& t, const Lay
     glUniform1f(ao_strength_, l.ao.strength);
     glUniform1i(outline_, l.outline ? 1 : 0);
     glUniform3f(outline_colour_, t.outline.r, t.outline.g, t.outline.b);
+    const auto ranges = static_cast<GLsizei>(std::min(l.highlight_ids.size(), frame::kMaxHighlightRanges));
+    std::array<GLuint, 2 * frame::kMaxHighlightRanges> ids{};
+    for (GLsizei i = 0; i < ranges; ++i) ids[2 * static_cast<size_t>(i)] = l.highlight_ids[static_cast<size_t>(i)].begin, ids[2 * static_cast<size_t>(i) + 1] = l.highlight_ids[static_cast<size_t>(i)].end;
+    if (ranges > 0) glUniform2uiv(highlight_ids_, ranges, ids.data());
+    glUniform1i(highlight_ranges_, ranges);
+    glUniform1f(highlight_amount_, l.highlight_amount);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     check_gl("composite pass");
 }

@@ -41,7 +41,7 @@ public:
 private:
     Program prog_;
     GLint albedo_, normal_, ao_, ids_, mask_ids_, mask_rect_, use_ao_, masked_, mask_strength_, flatten_, opacity_, ao_strength_, outline_,
-        outline_colour_;
+        outline_colour_, highlight_ids_, highlight_ranges_, highlight_amount_;
 };
 
 // The vertex array bound while the full-screen passes draw (screen.vert

@@ -14,8 +14,7 @@ constexpr float kMinSpritePx = 8;
 
 SpherePass::Shading::Shading(GlApi api, const char* fragment)
     : prog(api, "sphere.vert", fragment), scene(prog), index(prog.uniform("u_index")), id_offset(prog.uniform("u_id_offset")),
-      mask_parent(prog.uniform("u_mask_parent")), highlight(prog.uniform("u_highlight")),
-      highlight_amount(prog.uniform("u_highlight_amount")), base_colours(prog.uniform("u_base_colours")),
+      mask_parent(prog.uniform("u_mask_parent")), base_colours(prog.uniform("u_base_colours")),
       draw_alpha(prog.uniform("u_draw_alpha")), by_base(prog.uniform("u_by_base")), fade_by_parent(prog.uniform("u_fade_by_parent")),
       points(prog.uniform("u_points")), point_limit(prog.uniform("u_point_limit")), viewport(prog.uniform("u_viewport")) {}
 
@@ -45,8 +44,6 @@ uint64_t SpherePass::draw(const frame::View& v, const frame::Layer& l, const fra
             if (set_for == &sh) return;
             set_for = &sh;
             sh.scene.set(v, l, t, d.fade);
-            glUniform2ui(sh.highlight, l.highlight.begin, l.highlight.end);
-            glUniform1f(sh.highlight_amount, l.highlight_amount);
             glUniform3fv(sh.base_colours, 6, &t.bases[0].r);
             glUniform1i(sh.mask_parent, d.mask == frame::MaskId::Parent ? 1 : 0);
             glUniform1f(sh.draw_alpha, d.alpha);

@@ -25,7 +25,7 @@ private:
         Shading(GlApi api, const char* fragment);
         Program prog;
         SceneUniforms scene;
-        GLint index, id_offset, mask_parent, highlight, highlight_amount, base_colours, draw_alpha, by_base, fade_by_parent, points,
+        GLint index, id_offset, mask_parent, base_colours, draw_alpha, by_base, fade_by_parent, points,
             point_limit, viewport;
     };
     Shading quads_, sprites_;

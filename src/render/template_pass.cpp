@@ -68,7 +68,7 @@ TemplatePass::Shading::Shading(GlApi api, const char* fragment)
       element_colours(prog.uniform("u_element_colours")), histone_colours(prog.uniform("u_histone_colours")),
       histone_alpha(prog.uniform("u_histone_alpha")), parent_nucleotides(prog.uniform("u_parent_nucleotides")),
       points(prog.uniform("u_points")), point_limit(prog.uniform("u_point_limit")), viewport(prog.uniform("u_viewport")),
-      highlight(prog.uniform("u_highlight")), highlight_amount(prog.uniform("u_highlight_amount")), id_base(prog.uniform("u_id_base")) {}
+      id_base(prog.uniform("u_id_base")) {}
 
 TemplatePass::TemplatePass(GlApi api) : quads_(api, "sphere.frag"), sprites_(api, "sprite.frag"), api_(api) {
     glGenVertexArrays(1, &vao_);
@@ -121,8 +121,6 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
             glUniform2f(sh.viewport, static_cast<float>(v.width), static_cast<float>(v.height));
             glUniform1i(sh.points, points ? 1 : 0);
             glUniform1f(sh.point_limit, limit);
-            glUniform2ui(sh.highlight, l.highlight.begin, l.highlight.end);
-            glUniform1f(sh.highlight_amount, l.highlight_amount);
         };
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, table);

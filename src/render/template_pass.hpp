@@ -27,7 +27,7 @@ private:
         Program prog;
         SceneUniforms scene;
         GLint table, bases, items, parent_items, mask_mode, radius_scale, base_colours, element_colours, histone_colours,
-            histone_alpha, parent_nucleotides, points, point_limit, viewport, highlight, highlight_amount, id_base;
+            histone_alpha, parent_nucleotides, points, point_limit, viewport, id_base;
     };
     Shading quads_, sprites_;
     GLuint vao_ = 0, instances_ = 0;

@@ -464,3 +464,39 @@ TEST(GlRender, ScissorAndOcclusionCullingChangeNothingDrawnOrPicked) {
     EXPECT_GT(bounded, 0u) << "some layer covers less than the viewport";
     EXPECT_GT(culled, 0u) << "some draw of the journey is occlusion-culled at 320x180";
 }
+
+TEST(GlRender, ANewHighlightShadedIntoTheLastFrameIsTheFrameDrawnWithIt) {
+    // Renderer::recomposite with frame::set_highlight (the viewers' hover on
+    // a still view) gives the pixels of the whole frame drawn with that
+    // highlight, at a sphere level, a template level and a transition; it
+    // refuses a frame after a resize (no G-buffers of it).
+    scale::ScaleParams p;
+    const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
+    for (double s : {1.0, 4.0, 6.55}) {
+        SCOPED_TRACE(s);
+        plan::RenderPlan rp = plan::build_plan(human(), s, 0, focus, p);
+        for (auto& pl : rp.layers) pl.highlight.clear(), pl.highlight_amount = 0;
+        frame::Frame f = frame::build_frame(human(), rp, p, gl().assets, {kW, kH}, gl().cache);
+        for (auto& pl : rp.layers) {
+            if (pl.ranges.empty() || pl.ranges[0].size() < 2) continue;
+            pl.highlight = {{pl.ranges[0].begin, pl.ranges[0].begin + pl.ranges[0].size() / 2}};
+            pl.highlight_amount = 0.4f;
+        }
+        const frame::Frame lit = frame::build_frame(human(), rp, p, gl().assets, {kW, kH}, gl().cache);
+        renderer().draw(lit);
+        const render::Image expected = renderer().read_image();
+        renderer().draw(f);
+        const render::Image plain = renderer().read_image();
+        EXPECT_FALSE(plain.rgba == expected.rgba) << "the highlight shows";
+        frame::set_highlight(f, rp);
+        renderer().recomposite(f);
+        EXPECT_TRUE(renderer().read_image().rgba == expected.rgba) << "recomposited pixels differ from the frame drawn with the highlight";
+    }
+    render::Renderer other(gl().context, {kW / 2, kH / 2});
+    const frame::Frame small = frame::build_frame(human(), plan::build_plan(human(), 1.0, 0, focus, p), p, gl().assets, {kW / 2, kH / 2}, gl().cache);
+    other.draw(small);
+    EXPECT_NO_THROW(other.recomposite(small));
+    other.resize({kW, kH});
+    EXPECT_THROW(other.recomposite(small), std::exception);
+    gl().context.make_current();
+}

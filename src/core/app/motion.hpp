@@ -4,8 +4,7 @@
 // SSAO and with fewer spheres (far atoms as nucleotides, far nucleotides
 // from the coarse table); then one full-quality frame: kSettleSeconds after
 // the last input (a wheel notch, a key or a move may be followed by more),
-// or at once when it let go of a drag and full frames are quick. GL-free:
-// the viewers draw what it says.
+// or at once when it let go of a drag. GL-free: the viewers draw what it says.
 #pragma once
 
 #include "core/frame/frame.hpp"
@@ -21,23 +20,12 @@ inline constexpr double kMotionNucleotideLodPx = 2;    // and those whose nucleo
 inline constexpr double kMotionCoarserAbove = 1.2;     // of the budget: the next motion frame coarser
 inline constexpr double kMotionFinerBelow = 0.45;      // of the budget: the next motion frame finer
 
-// A full frame that took at most this is quick: right after a drag is let
-// go the next one is drawn at once (no settle wait: no motion follows), and
-// a new highlight of what is under the cursor, picked in it, is drawn at
-// full quality again. Where full frames are slower, the settle wait stays,
-// so that the highlight is picked in a quick motion frame and the one slow
-// full frame already shows it.
-inline constexpr double kQuickFullFrameMs = 250;
-
 // Whether the next frame is still a motion frame for want of time since the
 // last input (since_input_s seconds ago); ended_motion: that input let go
-// of a drag; full_frame_ms: what the last full frame took.
-inline bool settling(double since_input_s, bool ended_motion, double full_frame_ms) {
-    return !(ended_motion && full_frame_ms <= kQuickFullFrameMs) && since_input_s < kSettleSeconds;
-}
-inline bool highlight_at_full_quality(bool first_pick_after_release, double full_frame_ms) {
-    return first_pick_after_release && full_frame_ms <= kQuickFullFrameMs;
-}
+// of a drag, after which no motion follows, so the full frame need not wait.
+// (A new highlight under the cursor is no input: the viewers shade the last
+// frame again with it, Renderer::recomposite.)
+inline bool settling(double since_input_s, bool ended_motion) { return !ended_motion && since_input_s < kSettleSeconds; }
 
 class MotionQuality {
 public:

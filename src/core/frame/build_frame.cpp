@@ -578,12 +578,59 @@ Frame build_frame(const Genome& g, const plan::RenderPlan& plan, const scale::Sc
             add_sphere_layer(g, pl, colours, frustum, gk, cache, l, picks);
             cull_occluded(f.view, l);
         }
+        l.plan_layer = static_cast<int>(i);
+        set_highlight_ids(l);
         index_of[i] = static_cast<int>(f.layers.size());
         f.layers.push_back(std::move(l));
         f.pick_table.push_back(std::move(picks));
     }
     if (track) f.track = track_shown(f, plan, *overlay, colours);
     return f;
+}
+
+void set_highlight_ids(Layer& l) {
+    l.highlight_ids.clear();
+    const Range h = l.highlight;
+    if (h.size() == 0 || l.highlight_amount <= 0) return;
+    auto add = [&](uint32_t begin, uint32_t end) {
+        if (begin >= end) return;
+        if (!l.highlight_ids.empty() && l.highlight_ids.back().end == begin) l.highlight_ids.back().end = end;
+        else if (l.highlight_ids.size() < kMaxHighlightRanges) l.highlight_ids.push_back({begin, end});
+    };
+    for (const TemplateDraw& d : l.templates) {
+        // Item k of the scope's nucleosome n writes id_base + (n - scope.begin) * items + k.
+        const Range scope = d.strand->nucleosomes;
+        const uint32_t b = std::max(h.begin, scope.begin), e = std::min(h.end, scope.end);
+        if (b < e) add(d.id_base + (b - scope.begin) * d.items, d.id_base + (e - scope.begin) * d.items);
+    }
+    for (const SphereDraw& d : l.spheres) {
+        const InstanceBlock& block = *d.block;
+        if (d.fade_by_parent) {
+            // Linker DNA: highlighted with the nucleosome it leaves (its parent).
+            for (uint32_t k = 0; k < block.items.size(); ++k) {
+                const uint32_t n = block.items[k].parent;
+                if (n < h.begin || n >= h.end) continue;
+                uint32_t e = k + 1;
+                while (e < block.items.size() && block.items[e].parent >= h.begin && block.items[e].parent < h.end) ++e;
+                add(d.id_base + k, d.id_base + e);
+                k = e;
+            }
+            continue;
+        }
+        // A genome level: item i of the block is element block.range.begin + i, id id_base + i.
+        const uint32_t b = std::max(h.begin, block.range.begin), e = std::min(h.end, block.range.end);
+        if (b < e) add(d.id_base + (b - block.range.begin), d.id_base + (e - block.range.begin));
+    }
+}
+
+void set_highlight(Frame& f, const plan::RenderPlan& plan) {
+    for (Layer& l : f.layers) {
+        if (l.plan_layer < 0 || static_cast<size_t>(l.plan_layer) >= plan.layers.size()) continue;
+        const plan::Layer& pl = plan.layers[static_cast<size_t>(l.plan_layer)];
+        l.highlight = pl.highlight.empty() ? Range{} : pl.highlight.front();
+        l.highlight_amount = pl.highlight_amount;
+        set_highlight_ids(l);
+    }
 }
 
 }  // namespace st::frame

@@ -30,6 +30,13 @@ struct Assets {
 Frame build_frame(const Genome& g, const plan::RenderPlan& plan, const scale::ScaleParams& params, const Assets& assets,
                   Viewport viewport, FrameCache& cache);
 
+// A layer's highlight (Layer::highlight, elements or nucleosomes) as the
+// ids its draws write (Layer::highlight_ids), at most kMaxHighlightRanges.
+void set_highlight_ids(Layer& l);
+// The highlight of `plan` (the frame's plan with another highlight: the
+// same camera and layers) put into the frame, without building it again.
+void set_highlight(Frame& f, const plan::RenderPlan& plan);
+
 // The view of a camera for a viewport (any aspect ratio).
 View make_view(const plan::Camera& camera, Viewport viewport);
 

@@ -244,8 +244,12 @@ struct Layer {
     std::vector<TemplateDraw> templates;
     Colouring colouring = Colouring::Single, colouring_to = Colouring::Single;
     float colour_mix = 0;
-    Range highlight;            // ids drawn lighter (the next focus)
+    Range highlight;            // elements drawn lighter (the next focus): of `level` (nucleosomes for templates)
     float highlight_amount = 0;
+    // The same as the ids this layer writes (set_highlight): the composite
+    // lightens them, so a new highlight needs no new geometry (Renderer::recomposite).
+    std::vector<Range> highlight_ids;
+    int plan_layer = -1;        // the render plan's layer it was made from
     double track_lo = 0, track_hi = 0;  // Track colouring: the values of the colour map's ends at this level
     float opacity = 1;
     float flatten = 0;
@@ -290,5 +294,6 @@ struct Frame {
 };
 
 inline constexpr uint32_t kNoId = 0xFFFFFFFFu;
+inline constexpr size_t kMaxHighlightRanges = 16;  // of a layer's highlight_ids (the composite's uniform array)
 
 }  // namespace st::frame

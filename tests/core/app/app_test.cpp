@@ -617,23 +617,12 @@ TEST(MotionQuality, MotionFramesAreSmallerAndLighterAndFollowTheBudget) {
     for (const auto& l : f.layers) EXPECT_FALSE(l.ao.enabled);
 }
 
-TEST(MotionQuality, AFullFrameWaitsAfterAWheelOrAMoveButNotAfterADragIsLetGoWhereFullFramesAreQuick) {
+TEST(MotionQuality, AFullFrameWaitsAfterAWheelOrAMoveButNotAfterADragIsLetGo) {
     // More may follow a wheel notch, a key or a move: the full frame waits
-    // kSettleSeconds. A drag let go ends the motion: no wait where a full
-    // frame is quick; where it is slow the wait stays (the highlight is
-    // picked in a motion frame first, so that one slow frame shows it).
-    const double quick = app::kQuickFullFrameMs, slow = app::kQuickFullFrameMs * 4;
-    EXPECT_TRUE(app::settling(0, false, quick));
-    EXPECT_TRUE(app::settling(app::kSettleSeconds * 0.9, false, quick));
-    EXPECT_FALSE(app::settling(app::kSettleSeconds * 1.1, false, quick));
-    EXPECT_FALSE(app::settling(0, true, quick));
-    EXPECT_FALSE(app::settling(app::kSettleSeconds * 0.5, true, quick));
-    EXPECT_TRUE(app::settling(app::kSettleSeconds * 0.5, true, slow));
-    EXPECT_FALSE(app::settling(app::kSettleSeconds * 1.1, true, slow));
-}
-
-TEST(MotionQuality, AHighlightAfterADragIsDrawnAtFullQualityOnlyWhereThatIsQuick) {
-    EXPECT_TRUE(app::highlight_at_full_quality(true, app::kQuickFullFrameMs));
-    EXPECT_FALSE(app::highlight_at_full_quality(true, app::kQuickFullFrameMs + 1));  // a slow level: quick feedback first
-    EXPECT_FALSE(app::highlight_at_full_quality(false, 10));  // a hover while moving the mouse: the quick path
+    // kSettleSeconds. A drag let go ends the motion: no wait.
+    EXPECT_TRUE(app::settling(0, false));
+    EXPECT_TRUE(app::settling(app::kSettleSeconds * 0.9, false));
+    EXPECT_FALSE(app::settling(app::kSettleSeconds * 1.1, false));
+    EXPECT_FALSE(app::settling(0, true));
+    EXPECT_FALSE(app::settling(app::kSettleSeconds * 0.5, true));
 }

@@ -702,3 +702,71 @@ TEST(Caption, ALineAlongTheBottomWrappedToThePicture) {
     frame::burn_caption(none, w, h, "");
     EXPECT_TRUE(std::all_of(none.begin(), none.end(), [](uint8_t v) { return v == 200; }));
 }
+
+namespace {
+
+bool same_ranges(const std::vector<Range>& a, const std::vector<Range>& b) {
+    return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](Range x, Range y) { return x.begin == y.begin && x.end == y.end; });
+}
+
+bool in_ranges(const std::vector<Range>& rs, uint32_t id) {
+    for (const Range& r : rs)
+        if (id >= r.begin && id < r.end) return true;
+    return false;
+}
+
+}  // namespace
+
+TEST(Frame, HighlightIdsAreTheIdsTheHighlightedElementsWrite) {
+    // At every level and at transitions: the ids a layer's draws write for
+    // its highlighted elements (nucleosomes for templates and their linker
+    // DNA) are in Layer::highlight_ids, and no other id is; set_highlight
+    // on a frame built without it gives the same as building with it.
+    Journey j;
+    for (double s : {0.0, 1.0, 1.5, 2.0, 3.0, 4.0, 4.55, 5.0, 5.5, 6.0, 7.0}) {
+        SCOPED_TRACE(s);
+        plan::RenderPlan rp = plan::build_plan(mini(), s, 0, j.focus, j.p);
+        for (auto& pl : rp.layers) {
+            pl.highlight.clear();
+            pl.highlight_amount = 0;
+        }
+        const frame::Frame plain = frame::build_frame(mini(), rp, j.p, j.assets, {320, 180}, j.cache);
+        size_t checked = 0;
+        for (auto& pl : rp.layers) {
+            if (pl.ranges.empty() || pl.ranges[0].size() < 3) continue;
+            const Range r = pl.ranges[0];
+            pl.highlight = {{r.begin + r.size() / 3, r.begin + 2 * r.size() / 3}};
+            pl.highlight_amount = 0.3f;
+        }
+        const frame::Frame f = frame::build_frame(mini(), rp, j.p, j.assets, {320, 180}, j.cache);
+        frame::Frame later = plain;
+        frame::set_highlight(later, rp);
+        ASSERT_EQ(later.layers.size(), f.layers.size());
+        for (size_t li = 0; li < f.layers.size(); ++li) {
+            const frame::Layer& l = f.layers[li];
+            EXPECT_TRUE(same_ranges(later.layers[li].highlight_ids, l.highlight_ids));
+            EXPECT_TRUE(plain.layers[li].highlight_ids.empty());
+            const Range h = l.highlight;
+            for (const auto& d : l.spheres) {
+                const auto& b = *d.block;
+                for (uint32_t k = 0; k < b.items.size(); ++k) {
+                    const uint32_t element = d.fade_by_parent ? b.items[k].parent : b.range.begin + k;
+                    const bool lit = element >= h.begin && element < h.end;
+                    EXPECT_EQ(in_ranges(l.highlight_ids, d.id_base + k), lit) << "layer " << li << " sphere " << k;
+                    checked += lit;
+                }
+            }
+            for (const auto& d : l.templates) {
+                const Range scope = d.strand->nucleosomes;
+                for (const auto& n : d.visible)
+                    for (uint32_t item : {0u, d.items / 2, d.items - 1}) {
+                        const bool lit = n.nucleosome >= h.begin && n.nucleosome < h.end;
+                        EXPECT_EQ(in_ranges(l.highlight_ids, d.id_base + (n.nucleosome - scope.begin) * d.items + item), lit)
+                            << "layer " << li << " nucleosome " << n.nucleosome;
+                        checked += lit;
+                    }
+            }
+        }
+        EXPECT_GT(checked, 0u) << "something highlighted is drawn";
+    }
+}
