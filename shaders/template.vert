@@ -37,8 +37,40 @@ uniform float u_radius_scale;
 uniform bool u_points;         // this draw: one point per sphere (else six vertices per sphere)
 uniform float u_point_limit;   // largest sprite in pixels; 0: no point draw, every sphere a quad
 uniform vec2 u_viewport;       // pixels
+// Occlusion phases (frame::TemplateDraw::occlusion_phases): the max-depth
+// pyramid of what the layer holds before this phase (render/depth_pyramid.hpp),
+// its levels side by side in one texture.
+uniform highp usampler2D u_occlusion;
+uniform bool u_occlusion_on;
+uniform int u_occlusion_levels;
+uniform ivec2 u_occlusion_size;  // texels of level 0 (a multiple of the top level's 2^(levels - 1))
+const float kOcclusionBlockPx = 4.0;  // DepthPyramid::kBlockPx
 
 #include "impostor.glsl"
+
+// Whether a sphere cannot pass the depth test at any pixel: its nearest
+// point lies behind the farthest depth of every pyramid texel that its
+// square (the point sprite's, which holds its silhouette) touches, read at
+// the level where that square spans at most two texels a side.
+bool occluded(vec3 c, float r) {
+    float z = c.z + r;  // view depth of the nearest point (negative in front of the eye)
+    if (-z <= u_near) return false;
+    vec2 centre;
+    float side = point_sprite(c, r, u_proj, u_viewport, centre);
+    if (side <= 0.0 || side >= 1e29) return false;
+    int level = int(ceil(log2(max(side / kOcclusionBlockPx, 1.0))));
+    if (level >= u_occlusion_levels) return false;
+    float block = kOcclusionBlockPx * exp2(float(level));
+    vec2 px = (centre * 0.5 + 0.5) * u_viewport;
+    ivec2 top = (u_occlusion_size >> level) - 1;
+    ivec2 at = level == 0 ? ivec2(0) : ivec2(u_occlusion_size.x, u_occlusion_size.y - (u_occlusion_size.y >> max(level - 1, 0)));
+    ivec2 a = at + clamp(ivec2(floor((px - 0.5 * side) / block)), ivec2(0), top);
+    ivec2 b = at + clamp(ivec2(floor((px + 0.5 * side) / block)), ivec2(0), top);
+    float far_depth = max(max(uintBitsToFloat(texelFetch(u_occlusion, a, 0).r), uintBitsToFloat(texelFetch(u_occlusion, ivec2(b.x, a.y), 0).r)),
+                          max(uintBitsToFloat(texelFetch(u_occlusion, ivec2(a.x, b.y), 0).r), uintBitsToFloat(texelFetch(u_occlusion, b, 0).r)));
+    float near_depth = ((u_proj[2][2] * z + u_proj[3][2]) / -z) * 0.5 + 0.5;
+    return near_depth > far_depth + 1e-6;
+}
 
 out vec3 v_centre;
 out vec3 v_ray;
@@ -90,7 +122,7 @@ void main() {
     // The mask id of an atom: its nucleotide, or its chain's core, in the nucleotide layer.
     uint nucleotide = local_nuc * u_parent_items + (protein ? u_parent_nucleotides + uint(chain) : uint(t1.y + 0.5));
     v_ids = uvec2(own, u_mask_mode == 1 ? nucleotide : a_ids.x);
-    bool culled = impostor_culled(c, r, u_near, u_far) || alpha <= 0.0 || r <= 0.0;
+    bool culled = impostor_culled(c, r, u_near, u_far) || alpha <= 0.0 || r <= 0.0 || (u_occlusion_on && occluded(c, r));
     vec2 sprite_centre = vec2(0.0);
     float sprite = 0.0;
     if (u_points || u_point_limit > 0.0) sprite = point_sprite(c, r, u_proj, u_viewport, sprite_centre);

@@ -8,6 +8,7 @@ add_custom_command(
   DEPENDS ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake ${ST_SHADER_FILES}
   COMMENT "Embedding shaders/")
 add_library(st_render STATIC
+  depth_pyramid.cpp
   gl_context.cpp
   gl_util.cpp
   gpu_cache.cpp

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "render/gl_util.hpp"
+#include "render/depth_pyramid.hpp"
 #include "render/gpu_cache.hpp"
 #include "render/screen_passes.hpp"
 #include "render/scene_uniforms.hpp"
@@ -51,6 +52,7 @@ struct Renderer::Impl {
     std::optional<Targets> targets;
     SpherePass spheres;
     TemplatePass templates;
+    DepthPyramid pyramid;
     SsaoPass ssao;
     CompositePass composite;
     ScreenTriangle screen;
@@ -62,7 +64,7 @@ struct Renderer::Impl {
     std::chrono::steady_clock::time_point t0;
 
     Impl(const GlContext& c, frame::Viewport v)
-        : ctx(c), spheres(c.api()), templates(c.api()), ssao(c.api()), composite(c.api()) {
+        : ctx(c), spheres(c.api()), templates(c.api()), pyramid(c.api()), ssao(c.api()), composite(c.api()) {
         check_viewport(v);
         targets.emplace(v.width, v.height);
         check_gl("renderer setup");
@@ -106,7 +108,17 @@ struct Renderer::Impl {
         // (the chromosome level was 15% slower with it).
         glDisable(GL_SCISSOR_TEST);
         stats.spheres += spheres.draw(f.view, l, f.theme, gpu, stats.draws);
-        stats.spheres += templates.draw(f.view, l, f.theme, gpu, stats.draws);
+        // The template pass's occlusion phases: the pyramid of this layer's
+        // depth so far, then its own framebuffer and viewport again.
+        TemplatePass::Occlusion occlusion;
+        occlusion.pyramid = &pyramid;
+        occlusion.build = [&] {
+            screen.bind();
+            pyramid.build(g, targets->width(), targets->height(), cleared);
+            glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
+            glViewport(0, 0, targets->width(), targets->height());
+        };
+        stats.spheres += templates.draw(f.view, l, f.theme, gpu, stats.draws, &occlusion);
         mark(stats, kPassSpheres);
         shade_layer(f, li, stats);
     }

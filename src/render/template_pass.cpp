@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/frame/cache.hpp"
+#include "render/depth_pyramid.hpp"
 #include "render/targets.hpp"
 
 namespace st::render {
@@ -68,7 +69,8 @@ TemplatePass::Shading::Shading(GlApi api, const char* fragment)
       element_colours(prog.uniform("u_element_colours")), histone_colours(prog.uniform("u_histone_colours")),
       histone_alpha(prog.uniform("u_histone_alpha")), parent_nucleotides(prog.uniform("u_parent_nucleotides")),
       points(prog.uniform("u_points")), point_limit(prog.uniform("u_point_limit")), viewport(prog.uniform("u_viewport")),
-      id_base(prog.uniform("u_id_base")) {}
+      id_base(prog.uniform("u_id_base")), occlusion(prog.uniform("u_occlusion")), occlusion_on(prog.uniform("u_occlusion_on")),
+      occlusion_levels(prog.uniform("u_occlusion_levels")), occlusion_size(prog.uniform("u_occlusion_size")) {}
 
 TemplatePass::TemplatePass(GlApi api) : quads_(api, "sphere.frag"), sprites_(api, "sprite.frag"), api_(api) {
     glGenVertexArrays(1, &vao_);
@@ -82,7 +84,8 @@ TemplatePass::~TemplatePass() {
     glDeleteBuffers(1, &instances_);
 }
 
-uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const frame::Theme& t, GpuCache& gpu, int& draws) {
+uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const frame::Theme& t, GpuCache& gpu, int& draws,
+                            const Occlusion* occlusion) {
     uint64_t n = 0;
     for (const frame::TemplateDraw& d : l.templates) {
         if (d.visible.empty()) continue;
@@ -103,7 +106,7 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
         });
         // Both programs get the same uniforms; `points` and `limit` say
         // which spheres a draw takes (see template.vert).
-        auto use = [&](const Shading& sh, bool points, float limit) {
+        auto use = [&](const Shading& sh, bool points, float limit, bool tested) {
             sh.prog.use();
             sh.scene.set(v, l, t, d.fade);
             glUniform3fv(sh.base_colours, 6, &t.bases[0].r);
@@ -121,13 +124,24 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
             glUniform2f(sh.viewport, static_cast<float>(v.width), static_cast<float>(v.height));
             glUniform1i(sh.points, points ? 1 : 0);
             glUniform1f(sh.point_limit, limit);
+            glUniform1i(sh.occlusion, 2);
+            glUniform1i(sh.occlusion_on, tested ? 1 : 0);
+            if (tested) {
+                glUniform1i(sh.occlusion_levels, occlusion->pyramid->levels());
+                glUniform2i(sh.occlusion_size, occlusion->pyramid->level0_width(), occlusion->pyramid->level0_height());
+            }
         };
-        glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_2D, table);
-        glActiveTexture(GL_TEXTURE1);
-        glBindTexture(GL_TEXTURE_2D, bases);
-        glBindVertexArray(vao_);
-        glBindBuffer(GL_ARRAY_BUFFER, instances_);
+        auto bind_draw_state = [&](GLuint pyramid) {
+            glActiveTexture(GL_TEXTURE0);
+            glBindTexture(GL_TEXTURE_2D, table);
+            glActiveTexture(GL_TEXTURE1);
+            glBindTexture(GL_TEXTURE_2D, bases);
+            glActiveTexture(GL_TEXTURE2);
+            glBindTexture(GL_TEXTURE_2D, pyramid);
+            glBindVertexArray(vao_);
+            glBindBuffer(GL_ARRAY_BUFFER, instances_);
+        };
+        bind_draw_state(0);
         glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(d.visible.size() * sizeof(frame::NucleosomeInstance)),
                      d.visible.data(), GL_STREAM_DRAW);
         auto set_instance_attributes = [](size_t first) {
@@ -141,36 +155,54 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
                 glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(at + uintptr_t{a} * 12));
             glVertexAttribIPointer(4, 2, GL_UNSIGNED_INT, stride, reinterpret_cast<const void*>(at + 48));
         };
-        set_instance_attributes(0);
-        // Three spans of the instances (the frame lists the largest on screen
-        // first): [0, sprites_end) as point sprites, each sphere too large
-        // for one left out; [0, big) as quads for those spheres; and
-        // [sprites_end, count), whose spheres are too small for sprites to
-        // pay, as quads.
-        const auto count = static_cast<GLsizei>(d.visible.size());
         auto first_below = [](const std::vector<float>& px, float limit) {
             return static_cast<GLsizei>(std::upper_bound(px.begin(), px.end(), limit, std::greater<>()) - px.begin());
         };
         const float sprite_min = d.atoms ? kAtomSpriteMinPx : kNucleotideSpriteMinPx;
-        const GLsizei sprites_end = point_limit_px_ > 0 ? first_below(d.typical_px, sprite_min) : 0;
-        // The suffix's quads draw every sphere of theirs: the big quads stop where it starts.
-        const GLsizei big = std::min(sprites_end, point_limit_px_ > 0 ? first_below(d.largest_px, point_limit_px_ - 1) : 0);
-        if (sprites_end > 0) {
-            if (api_ == GlApi::Desktop33) glEnable(GL_PROGRAM_POINT_SIZE);  // always on in ES
-            use(sprites_, true, point_limit_px_);
-            glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(d.items), sprites_end);
-            ++draws;
-            if (big > 0) {
-                use(quads_, false, point_limit_px_);
-                glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), big);
+        const GLsizei all_sprites_end = point_limit_px_ > 0 ? first_below(d.typical_px, sprite_min) : 0;
+        const GLsizei all_big = point_limit_px_ > 0 ? first_below(d.largest_px, point_limit_px_ - 1) : 0;
+        // The instances [from, to) in three spans (the frame lists the
+        // largest on screen first): [from, sprites_end) as point sprites,
+        // each sphere too large for one left out; [from, big) as quads for
+        // those spheres; and [sprites_end, to), whose spheres are too small
+        // for sprites to pay, as quads.
+        auto draw_instances = [&](GLsizei from, GLsizei to, bool tested) {
+            const GLsizei sprites_end = std::clamp(all_sprites_end, from, to);
+            // The suffix's quads draw every sphere of theirs: the big quads stop where it starts.
+            const GLsizei big = std::clamp(std::min(all_sprites_end, all_big), from, sprites_end);
+            if (sprites_end > from) {
+                set_instance_attributes(static_cast<size_t>(from));
+                if (api_ == GlApi::Desktop33) glEnable(GL_PROGRAM_POINT_SIZE);  // always on in ES
+                use(sprites_, true, point_limit_px_, tested);
+                glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(d.items), sprites_end - from);
+                ++draws;
+                if (big > from) {
+                    use(quads_, false, point_limit_px_, tested);
+                    glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), big - from);
+                    ++draws;
+                }
+            }
+            if (sprites_end < to) {
+                set_instance_attributes(static_cast<size_t>(sprites_end));
+                use(quads_, false, 0.0f, tested);
+                glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), to - sprites_end);
                 ++draws;
             }
-        }
-        if (sprites_end < count) {
-            set_instance_attributes(static_cast<size_t>(sprites_end));
-            use(quads_, false, 0.0f);
-            glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), count - sprites_end);
-            ++draws;
+        };
+        // The draw's occlusion phases: the first untested, each later one
+        // tested against the depth pyramid of all drawn before it.
+        const auto count = static_cast<GLsizei>(d.visible.size());
+        GLsizei from = 0;
+        const bool phased = occlusion && !d.occlusion_phases.empty();
+        for (size_t k = 0; from < count; ++k) {
+            const GLsizei to = phased && k < d.occlusion_phases.size() ? std::clamp(static_cast<GLsizei>(d.occlusion_phases[k]), from, count) : count;
+            if (to == from) continue;
+            if (from > 0 && phased) {
+                occlusion->build();
+                bind_draw_state(occlusion->pyramid->texture());
+            }
+            draw_instances(from, to, from > 0 && phased);
+            from = to;
         }
         n += uint64_t{d.items} * d.visible.size();
         check_gl("template pass");

@@ -1,8 +1,10 @@
 // The template pass (template.vert + sphere.frag): two-level instancing of
 // the nucleosome template. One instance per visible nucleosome; per
 // instance every nucleotide or atom of the template, fetched from a table
-// texture by gl_VertexID.
+// texture by gl_VertexID; a large draw in occlusion phases.
 #pragma once
+
+#include <functional>
 
 #include "core/frame/frame.hpp"
 #include "render/gl_util.hpp"
@@ -11,11 +13,23 @@
 
 namespace st::render {
 
+class DepthPyramid;
+
 class TemplatePass {
 public:
     explicit TemplatePass(GlApi api);
     ~TemplatePass();
-    uint64_t draw(const frame::View& v, const frame::Layer& l, const frame::Theme& t, GpuCache& gpu, int& draws);
+    // The occlusion phases of a draw (frame::TemplateDraw::occlusion_phases):
+    // before each phase after the first, `build` makes the depth pyramid of
+    // what the layer holds so far (it may change any GL state the pass sets;
+    // the framebuffer and viewport it must restore).
+    struct Occlusion {
+        std::function<void()> build;
+        const DepthPyramid* pyramid = nullptr;
+    };
+    // occlusion: null draws every instance without the test.
+    uint64_t draw(const frame::View& v, const frame::Layer& l, const frame::Theme& t, GpuCache& gpu, int& draws,
+                  const Occlusion* occlusion = nullptr);
 
 private:
     // template.vert with one of the two fragment shaders: quads (sphere.frag)
@@ -27,7 +41,7 @@ private:
         Program prog;
         SceneUniforms scene;
         GLint table, bases, items, parent_items, mask_mode, radius_scale, base_colours, element_colours, histone_colours,
-            histone_alpha, parent_nucleotides, points, point_limit, viewport, id_base;
+            histone_alpha, parent_nucleotides, points, point_limit, viewport, id_base, occlusion, occlusion_on, occlusion_levels, occlusion_size;
     };
     Shading quads_, sprites_;
     GLuint vao_ = 0, instances_ = 0;

@@ -465,6 +465,40 @@ TEST(GlRender, ScissorAndOcclusionCullingChangeNothingDrawnOrPicked) {
     EXPECT_GT(culled, 0u) << "some draw of the journey is occlusion-culled at 320x180";
 }
 
+TEST(GlRender, OcclusionPhasesChangeNothingDrawnOrPicked) {
+    // The atom levels' template draws tested in phases against the depth
+    // pyramid of what was drawn before (frame::TemplateDraw::
+    // occlusion_phases) give the pixels and picks of the same draws whole.
+    scale::ScaleParams p;
+    const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
+    size_t phased = 0;
+    for (double s : {5.5, 6.0, 6.55, 7.0}) {
+        SCOPED_TRACE(s);
+        const frame::Frame f = frame::build_frame(human(), plan::build_plan(human(), s, 0, focus, p), p, gl().assets, {kW, kH}, gl().cache);
+        frame::Frame whole = f;
+        for (auto& l : whole.layers)
+            for (auto& d : l.templates)
+                if (!d.occlusion_phases.empty()) ++phased, d.occlusion_phases.clear();
+        renderer().draw(whole);
+        const render::Image expected = renderer().read_image();
+        std::vector<frame::PixelIds> expected_ids;
+        for (int y = 0; y < kH; y += 3)
+            for (int x = 0; x < kW; x += 3) expected_ids.push_back(renderer().pixel_ids(x, y));
+        renderer().draw(f);
+        const render::Image got = renderer().read_image();
+        EXPECT_TRUE(got.rgba == expected.rgba) << "the pixels differ";
+        size_t k = 0;
+        for (int y = 0; y < kH; y += 3)
+            for (int x = 0; x < kW; x += 3, ++k) {
+                const frame::PixelIds ids = renderer().pixel_ids(x, y);
+                ASSERT_EQ(ids.size(), expected_ids[k].size());
+                for (size_t li = 0; li < ids.size(); ++li)
+                    EXPECT_EQ(ids[li], expected_ids[k][li]) << "layer " << li << " at " << x << "," << y;
+            }
+    }
+    EXPECT_GT(phased, 0u) << "some template draw of the journey is drawn in phases at 320x180";
+}
+
 TEST(GlRender, ANewHighlightShadedIntoTheLastFrameIsTheFrameDrawnWithIt) {
     // Renderer::recomposite with frame::set_highlight (the viewers' hover on
     // a still view) gives the pixels of the whole frame drawn with that

@@ -325,6 +325,35 @@ std::vector<Range> linker_runs(const InstanceBlock& links, const Frustum& fr, st
     return runs;
 }
 
+// The occlusion phases of a template draw (TemplateDraw::occlusion_phases):
+// the first holds the nearest instances until their silhouettes' boxes add
+// up to the screen rectangle they span together; each later phase is
+// kOcclusionPhaseGrowth times as many instances as all before it, so that
+// each is tested against a depth that covers more. None for a draw too
+// small to pay for the pyramids (measured, docs/BENCHMARKS.md).
+constexpr uint64_t kOcclusionMinSpheres = 50000;  // spheres in the draw
+constexpr double kOcclusionPhaseGrowth = 3;
+
+std::vector<uint32_t> occlusion_phases(const TemplateDraw& d, const Frustum& fr, const Array<Vec3>& pos, double radius) {
+    const auto n = static_cast<uint32_t>(d.visible.size());
+    if (uint64_t{d.items} * n < kOcclusionMinSpheres || n < 2) return {};
+    PixelRect all;
+    std::vector<long long> area(n);
+    for (uint32_t k = 0; k < n; ++k) {
+        PixelRect box;
+        fr.extend(box, pos[d.visible[k].nucleosome], radius);
+        fr.extend(all, pos[d.visible[k].nucleosome], radius);
+        area[k] = box.area();
+    }
+    uint32_t first = 0;
+    for (long long sum = 0; first < n && sum < all.area();) sum += area[first++];
+    if (first >= n) return {};
+    std::vector<uint32_t> ends{first};
+    while (ends.back() < n)
+        ends.push_back(std::min<uint32_t>(n, std::max(ends.back() + 1, static_cast<uint32_t>(ends.back() * kOcclusionPhaseGrowth))));
+    return ends;
+}
+
 // A template layer; coarse_ok: its nucleotides may be drawn from the coarse
 // table (no layer's atoms are masked by them).
 void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::ScaleParams& p, const Colours& colours, const Assets& a,
@@ -399,6 +428,7 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
     };
     const TemplateDraw proto = d;  // before d's instances: the same tables, strand, mask and fade
     fill(d, 0, d.atoms ? atoms_end : coarse_from);
+    d.occlusion_phases = occlusion_phases(d, fr, pos, tables->radius);
     PickEntry e;
     e.kind = PickEntry::Kind::TemplateItem;
     e.first_id = 0;

@@ -187,6 +187,14 @@ struct TemplateDraw {
     std::vector<float> typical_px;  // per visible instance: its median sphere's size on the view axis (pixels), descending
     MaskId mask = MaskId::Nucleosome;  // or Nucleotide (atoms over nucleotides)
     Fade fade;                         // in nucleosome indices
+    // Occlusion in phases (a large draw only; empty: none): the ends of the
+    // phases over `visible`, ascending, the last its size. The first phase
+    // is drawn as it is; every sphere of a later one is tested against the
+    // depth of all drawn before it (a max-depth pyramid, in the vertex
+    // stage), and one whose nearest point lies behind every pixel it could
+    // cover is left out. The pixels drawn are the same: such a sphere would
+    // fail every depth test.
+    std::vector<uint32_t> occlusion_phases;
 };
 
 // The palette as the shaders hold it (kPaletteSize entries). Without an

@@ -45,7 +45,8 @@ json template_draw(const TemplateDraw& d) {
     return {{"items", d.atoms ? "atoms" : d.coarse ? "coarse nucleotides" : "nucleotides"}, {"spheres_per_nucleosome", d.items},
             {"strand", range(d.strand->nucleosomes)}, {"mask_id", name(d.mask)},
             {"fade", {{"scope", range(d.fade.scope)}, {"ends", d.fade.ends}}},
-            {"visible_nucleosomes", nucs}, {"instances", uint64_t{d.items} * d.visible.size()}};
+            {"visible_nucleosomes", nucs}, {"instances", uint64_t{d.items} * d.visible.size()},
+            {"occlusion_phases", d.occlusion_phases}};
 }
 
 }  // namespace

@@ -681,6 +681,53 @@ TEST(Frame, TemplateInstancesLargestOnScreenFirst) {
     }
 }
 
+TEST(Frame, LargeTemplateDrawsAreDrawnInOcclusionPhases) {
+    // The atom levels' draws come in phases over their instances (nearest
+    // first): the first holds the fewest whose silhouettes' boxes add up to
+    // the screen they span, each later one three times all before it, the
+    // last ends at the instance count. Small draws have none.
+    Journey j;
+    size_t phased = 0;
+    for (double s : {5.5, 6.0, 6.55, 7.0}) {
+        SCOPED_TRACE(s);
+        const frame::Frame f = j.at(s, {640, 360});
+        const frame::Frustum fr(f.view);
+        for (const frame::Layer& l : f.layers)
+            for (const frame::TemplateDraw& d : l.templates) {
+                const auto& ph = d.occlusion_phases;
+                if (uint64_t{d.items} * d.visible.size() < 50000) {
+                    EXPECT_TRUE(ph.empty());
+                    continue;
+                }
+                if (ph.empty()) continue;
+                ++phased;
+                EXPECT_EQ(ph.back(), d.visible.size());
+                EXPECT_TRUE(std::is_sorted(ph.begin(), ph.end()));
+                EXPECT_EQ(std::adjacent_find(ph.begin(), ph.end()), ph.end()) << "no empty phase";
+                for (size_t k = 1; k + 1 < ph.size(); ++k) EXPECT_EQ(ph[k], std::max(ph[k - 1] + 1, ph[k - 1] * 3));
+                frame::PixelRect all;
+                std::vector<long long> area;
+                for (const auto& n : d.visible) {
+                    frame::PixelRect box;
+                    fr.extend(box, {n.pos[0], n.pos[1], n.pos[2]}, d.tables->radius);
+                    fr.extend(all, {n.pos[0], n.pos[1], n.pos[2]}, d.tables->radius);
+                    area.push_back(box.area());
+                }
+                long long first = 0;
+                for (uint32_t k = 0; k < ph[0]; ++k) first += area[k];
+                EXPECT_GE(first, all.area());
+                EXPECT_LT(first - area[ph[0] - 1], all.area());
+            }
+    }
+    EXPECT_GT(phased, 0u) << "some atom draw of the mini genome is drawn in phases";
+    const frame::Frame few = j.at(4.0, {640, 360});
+    for (const frame::TemplateDraw& d : few.layers.back().templates) {
+        if (uint64_t{d.items} * d.visible.size() < 50000) {
+            EXPECT_TRUE(d.occlusion_phases.empty());
+        }
+    }
+}
+
 TEST(Caption, ALineAlongTheBottomWrappedToThePicture) {
     // White text on a darkened band at the bottom left; the rest untouched.
     const int w = 320, h = 180;
