@@ -212,8 +212,7 @@ void WebApp::render_view(bool full) {
     const int w = size.width, h = size.height;
     renderer_->resize(size);
     const auto t0 = Clock::now();
-    plan::RenderPlan p = nav_->plan(*genome_, params_);
-    if (hover_target_) app::Navigator::highlight(p, *genome_, *hover_target_, kHoverHighlight);
+    plan::RenderPlan p = nav_->hover_plan(*genome_, params_, hover_target_);
     frame_ = frame::build_frame(*genome_, p, motion_.params(params_, full), assets_, size, *cache_);
     blank_ = p.blank() ? fmt::format("{}: this genome has no data for this level (its finest level is {})", scale::info(p.level).name,
                                      level_name(genome_->finest()))
@@ -276,9 +275,7 @@ void WebApp::rehighlight() {
         dirty_ = true;
         return;
     }
-    plan::RenderPlan p = nav_->plan(*genome_, params_);
-    if (hover_target_) app::Navigator::highlight(p, *genome_, *hover_target_, kHoverHighlight);
-    frame::set_highlight(frame_, p);
+    frame::set_highlight(frame_, nav_->hover_plan(*genome_, params_, hover_target_));
     const auto t0 = Clock::now();
     renderer_->recomposite(frame_);
     glFinish();

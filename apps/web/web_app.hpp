@@ -32,7 +32,6 @@ using Clock = std::chrono::steady_clock;
 
 // While the camera moves frames follow app::MotionQuality (core/app/motion.hpp), as in the desktop viewer.
 inline constexpr double kMotionBudgetMs = 120;  // a page's goal: 5 frames per second or more with the browser's own work
-inline constexpr float kHoverHighlight = 0.35f; // the next-focus highlight under the cursor
 
 // The generator's options for a preset, the same in the page and its worker.
 bool generator_options(const std::string& preset, synth::GeneratorOptions& o);

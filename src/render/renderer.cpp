@@ -78,6 +78,16 @@ struct Renderer::Impl {
         t0 = t;
     }
 
+    // The frame's colour target cleared to the background, the timer started.
+    void begin_frame(const frame::Frame& f) {
+        t0 = std::chrono::steady_clock::now();
+        glViewport(0, 0, targets->width(), targets->height());
+        glBindFramebuffer(GL_FRAMEBUFFER, targets->frame_fbo());
+        glClearColor(f.theme.background.r, f.theme.background.g, f.theme.background.b, 1);
+        glDisable(GL_SCISSOR_TEST);
+        glClear(GL_COLOR_BUFFER_BIT);
+    }
+
     void clear_layer(const LayerTarget& g) {
         glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
         const float zero[4] = {0, 0, 0, 0};
@@ -181,12 +191,7 @@ FrameStats Renderer::draw(const frame::Frame& f) {
         throw std::invalid_argument(fmt::format("frame of {}x{} drawn by a renderer of {}x{} (resize first)", f.view.width,
                                                 f.view.height, width(), height()));
     FrameStats stats;
-    m.t0 = std::chrono::steady_clock::now();
-    glViewport(0, 0, width(), height());
-    glBindFramebuffer(GL_FRAMEBUFFER, m.targets->frame_fbo());
-    glClearColor(f.theme.background.r, f.theme.background.g, f.theme.background.b, 1);
-    glDisable(GL_SCISSOR_TEST);
-    glClear(GL_COLOR_BUFFER_BIT);
+    m.begin_frame(f);
     m.drawn.assign(f.layers.size(), GlRect{});
     glEnable(GL_SCISSOR_TEST);
     for (size_t li = 0; li < f.layers.size(); ++li) m.draw_layer(f, li, stats);
@@ -204,12 +209,7 @@ FrameStats Renderer::recomposite(const frame::Frame& f) {
     if (f.view.width != width() || f.view.height != height() || f.layers.size() != m.last_layers)
         throw std::logic_error("recomposite: not the geometry of the last frame drawn");
     FrameStats stats;
-    m.t0 = std::chrono::steady_clock::now();
-    glViewport(0, 0, width(), height());
-    glBindFramebuffer(GL_FRAMEBUFFER, m.targets->frame_fbo());
-    glClearColor(f.theme.background.r, f.theme.background.g, f.theme.background.b, 1);
-    glDisable(GL_SCISSOR_TEST);
-    glClear(GL_COLOR_BUFFER_BIT);
+    m.begin_frame(f);
     for (size_t li = 0; li < f.layers.size(); ++li) m.shade_layer(f, li, stats);
     glDisable(GL_SCISSOR_TEST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -233,6 +233,12 @@ bool Navigator::animating() const { return anim_ || flight_ || std::abs(goal_ - 
 
 plan::Camera Navigator::camera_now(const Genome& g, const scale::ScaleParams& p) const { return plan(g, p).camera; }
 
+plan::RenderPlan Navigator::hover_plan(const Genome& g, const scale::ScaleParams& p, const std::optional<ClickTarget>& hover) const {
+    plan::RenderPlan rp = plan(g, p);
+    if (hover) highlight(rp, g, *hover, kHoverHighlight);
+    return rp;
+}
+
 plan::RenderPlan Navigator::plan(const Genome& g, const scale::ScaleParams& p) const {
     scale::ScaleParams q = p;
     q.azimuth_deg += azimuth_;

@@ -42,6 +42,10 @@ struct ClickTarget {
 // flights and a camera path's change of focus both use it.
 plan::Camera blend_cameras(const plan::Camera& from, const plan::Camera& to, double e, const plan::GenomeFrame& gf);
 
+// The lightening of what a click would focus, drawn under the cursor (the
+// paper's next-focus highlight), in the window and the page alike.
+inline constexpr float kHoverHighlight = 0.3f;
+
 class Navigator {
 public:
     Navigator(const Genome& g, const plan::Focus& focus, double scale, NavTuning tuning = {});
@@ -76,6 +80,10 @@ public:
     std::optional<ClickTarget> click_target(const Genome& g, const frame::PickResult& hit) const;
     // Marks a target's elements lighter in every layer that draws them.
     static void highlight(plan::RenderPlan& plan, const Genome& g, const ClickTarget& t, float amount);
+    // The plan of the current view with what a click would focus (under the
+    // cursor; nullopt: nothing) lightened by kHoverHighlight: what the
+    // window and the page draw, and shade again when only the hover changes.
+    plan::RenderPlan hover_plan(const Genome& g, const scale::ScaleParams& p, const std::optional<ClickTarget>& hover) const;
 
     double scale() const { return scale_; }
     double scale_goal() const { return anim_ ? anim_->to : goal_; }

@@ -317,6 +317,34 @@ TEST(Navigator, TheNextFocusUnderTheCursorIsHighlightedInEveryLayerThatDrawsIt) 
     }
 }
 
+TEST(Navigator, TheHoverPlanIsThePlanWithTheHoverHighlighted) {
+    // What the window and the page draw (and shade again on a still view):
+    // the view's plan, the target under the cursor lightened by
+    // kHoverHighlight; nothing under it, the plan itself (with whatever
+    // highlight the options ask for).
+    const Genome& g = mini();
+    Navigator nav(g, focus_on(g, "chr7"), 1.5);
+    const plan::RenderPlan plain = nav.plan(g, {});
+    const plan::RenderPlan none = nav.hover_plan(g, {}, std::nullopt);
+    ASSERT_EQ(none.layers.size(), plain.layers.size());
+    for (size_t i = 0; i < none.layers.size(); ++i) {
+        ASSERT_EQ(none.layers[i].highlight.size(), plain.layers[i].highlight.size());
+        for (size_t k = 0; k < none.layers[i].highlight.size(); ++k) EXPECT_EQ(none.layers[i].highlight[k].begin, plain.layers[i].highlight[k].begin);
+        EXPECT_FLOAT_EQ(none.layers[i].highlight_amount, plain.layers[i].highlight_amount);
+    }
+    const app::ClickTarget t{LevelId::Chromosome, 3, 3, -1};
+    plan::RenderPlan want = plain;
+    Navigator::highlight(want, g, t, app::kHoverHighlight);
+    const plan::RenderPlan got = nav.hover_plan(g, {}, t);
+    ASSERT_EQ(got.layers.size(), want.layers.size());
+    for (size_t i = 0; i < got.layers.size(); ++i) {
+        ASSERT_EQ(got.layers[i].highlight.size(), 1u);
+        EXPECT_EQ(got.layers[i].highlight[0].begin, want.layers[i].highlight[0].begin);
+        EXPECT_EQ(got.layers[i].highlight[0].end, want.layers[i].highlight[0].end);
+        EXPECT_FLOAT_EQ(got.layers[i].highlight_amount, app::kHoverHighlight);
+    }
+}
+
 TEST(Input, PressAndReleaseIsAClickADragOrbitsOrPans) {
     const Genome& g = mini();
     const scale::ScaleParams p;
