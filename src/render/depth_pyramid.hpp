@@ -6,6 +6,10 @@
 // touches cannot pass the depth test anywhere.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
+#include "core/frame/frame.hpp"
 #include "render/gl_util.hpp"
 #include "render/screen_passes.hpp"
 #include "render/targets.hpp"
@@ -27,6 +31,12 @@ public:
     // the program, framebuffer and viewport changed: the caller restores its
     // own. The screen triangle's vertex array must be bound.
     void build(const LayerTarget& g, int w, int h, GlRect valid);
+    // Whether a sphere (world nm) is hidden wherever it could be drawn: its
+    // nearest point behind every texel of level kReadLevel (read back by
+    // build) that its silhouette's box touches. Frustum::extend's box, a
+    // margin of 1e-5 in depth: conservative.
+    bool hides(const frame::View& v, const float centre[3], double radius) const;
+    static constexpr int kReadLevel = 3;  // 32 pixels a texel: a few kB to read back
     GLuint texture() const { return tex_; }  // the atlas of the levels (see allocate)
     int levels() const { return levels_; }
     int level0_width() const { return level_w_.empty() ? 0 : level_w_[0]; }
@@ -40,6 +50,7 @@ private:
     GLuint tex_ = 0;
     std::vector<GLuint> fbos_, level_tex_;
     std::vector<int> level_w_, level_h_;
+    std::vector<uint32_t> read_;  // level kReadLevel, RGBA per texel (GLES 3.0 reads integers so)
     int w_ = 0, h_ = 0, levels_ = 0, atlas_w_ = 0, atlas_h_ = 0;
 };
 

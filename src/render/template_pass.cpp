@@ -142,8 +142,6 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
             glBindBuffer(GL_ARRAY_BUFFER, instances_);
         };
         bind_draw_state(0);
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(d.visible.size() * sizeof(frame::NucleosomeInstance)),
-                     d.visible.data(), GL_STREAM_DRAW);
         auto set_instance_attributes = [](size_t first) {
             constexpr auto stride = static_cast<GLsizei>(sizeof(frame::NucleosomeInstance));
             const uintptr_t at = first * sizeof(frame::NucleosomeInstance);
@@ -161,50 +159,62 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
         const float sprite_min = d.atoms ? kAtomSpriteMinPx : kNucleotideSpriteMinPx;
         const GLsizei all_sprites_end = point_limit_px_ > 0 ? first_below(d.typical_px, sprite_min) : 0;
         const GLsizei all_big = point_limit_px_ > 0 ? first_below(d.largest_px, point_limit_px_ - 1) : 0;
-        // The instances [from, to) in three spans (the frame lists the
-        // largest on screen first): [from, sprites_end) as point sprites,
-        // each sphere too large for one left out; [from, big) as quads for
-        // those spheres; and [sprites_end, to), whose spheres are too small
-        // for sprites to pay, as quads.
-        auto draw_instances = [&](GLsizei from, GLsizei to, bool tested) {
-            const GLsizei sprites_end = std::clamp(all_sprites_end, from, to);
-            // The suffix's quads draw every sphere of theirs: the big quads stop where it starts.
-            const GLsizei big = std::clamp(std::min(all_sprites_end, all_big), from, sprites_end);
-            if (sprites_end > from) {
-                set_instance_attributes(static_cast<size_t>(from));
+        // A list of instances (uploaded, from the first) in three spans (the
+        // frame lists the largest on screen first): [0, sprites_end) as point
+        // sprites, each sphere too large for one left out; [0, big) as quads
+        // for those spheres; and [sprites_end, count), whose spheres are too
+        // small for sprites to pay, as quads.
+        auto draw_list = [&](const std::vector<frame::NucleosomeInstance>& list, GLsizei sprites_end, GLsizei big, bool tested) {
+            const auto count = static_cast<GLsizei>(list.size());
+            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(list.size() * sizeof(frame::NucleosomeInstance)), list.data(),
+                         GL_STREAM_DRAW);
+            if (sprites_end > 0) {
+                set_instance_attributes(0);
                 if (api_ == GlApi::Desktop33) glEnable(GL_PROGRAM_POINT_SIZE);  // always on in ES
                 use(sprites_, true, point_limit_px_, tested);
-                glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(d.items), sprites_end - from);
+                glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(d.items), sprites_end);
                 ++draws;
-                if (big > from) {
+                if (big > 0) {
                     use(quads_, false, point_limit_px_, tested);
-                    glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), big - from);
+                    glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), big);
                     ++draws;
                 }
             }
-            if (sprites_end < to) {
+            if (sprites_end < count) {
                 set_instance_attributes(static_cast<size_t>(sprites_end));
                 use(quads_, false, 0.0f, tested);
-                glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), to - sprites_end);
+                glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), count - sprites_end);
                 ++draws;
             }
         };
         // The draw's occlusion phases: the first untested, each later one
-        // tested against the depth pyramid of all drawn before it.
+        // tested against the depth pyramid of all drawn before it: whole
+        // instances here (their bounding spheres against the pyramid's read
+        // back level), their spheres in the vertex stage.
         const auto count = static_cast<GLsizei>(d.visible.size());
-        GLsizei from = 0;
         const bool phased = occlusion && !d.occlusion_phases.empty();
+        std::vector<frame::NucleosomeInstance>& list = list_;
+        GLsizei from = 0;
         for (size_t k = 0; from < count; ++k) {
             const GLsizei to = phased && k < d.occlusion_phases.size() ? std::clamp(static_cast<GLsizei>(d.occlusion_phases[k]), from, count) : count;
             if (to == from) continue;
-            if (from > 0 && phased) {
+            const bool tested = from > 0 && phased;
+            if (tested) {
                 occlusion->build();
                 bind_draw_state(occlusion->pyramid->texture());
             }
-            draw_instances(from, to, from > 0 && phased);
+            list.clear();
+            GLsizei sprites_end = 0, big = 0;
+            for (GLsizei i = from; i < to; ++i) {
+                if (tested && occlusion->pyramid->hides(v, d.visible[static_cast<size_t>(i)].pos, tt.radius)) continue;
+                list.push_back(d.visible[static_cast<size_t>(i)]);
+                if (i < all_sprites_end) ++sprites_end;
+                if (i < std::min(all_sprites_end, all_big)) ++big;
+            }
+            if (!list.empty()) draw_list(list, sprites_end, big, tested);
+            n += uint64_t{d.items} * list.size();
             from = to;
         }
-        n += uint64_t{d.items} * d.visible.size();
         check_gl("template pass");
     }
     return n;

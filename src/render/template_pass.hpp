@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <vector>
 
 #include "core/frame/frame.hpp"
 #include "render/gl_util.hpp"
@@ -45,6 +46,7 @@ private:
     };
     Shading quads_, sprites_;
     GLuint vao_ = 0, instances_ = 0;
+    std::vector<frame::NucleosomeInstance> list_;  // scratch: the instances of one phase
     GLint max_texture_ = 0;
     float point_limit_px_ = 0;  // largest point sprite drawn (0: quads only)
     GlApi api_;

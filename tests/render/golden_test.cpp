@@ -468,10 +468,12 @@ TEST(GlRender, ScissorAndOcclusionCullingChangeNothingDrawnOrPicked) {
 TEST(GlRender, OcclusionPhasesChangeNothingDrawnOrPicked) {
     // The atom levels' template draws tested in phases against the depth
     // pyramid of what was drawn before (frame::TemplateDraw::
-    // occlusion_phases) give the pixels and picks of the same draws whole.
+    // occlusion_phases) give the pixels and picks of the same draws whole,
+    // with fewer spheres submitted (whole nucleosomes left out).
     scale::ScaleParams p;
     const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
     size_t phased = 0;
+    uint64_t submitted_whole = 0, submitted_phased = 0;
     for (double s : {5.5, 6.0, 6.55, 7.0}) {
         SCOPED_TRACE(s);
         const frame::Frame f = frame::build_frame(human(), plan::build_plan(human(), s, 0, focus, p), p, gl().assets, {kW, kH}, gl().cache);
@@ -479,12 +481,12 @@ TEST(GlRender, OcclusionPhasesChangeNothingDrawnOrPicked) {
         for (auto& l : whole.layers)
             for (auto& d : l.templates)
                 if (!d.occlusion_phases.empty()) ++phased, d.occlusion_phases.clear();
-        renderer().draw(whole);
+        submitted_whole += renderer().draw(whole).spheres;
         const render::Image expected = renderer().read_image();
         std::vector<frame::PixelIds> expected_ids;
         for (int y = 0; y < kH; y += 3)
             for (int x = 0; x < kW; x += 3) expected_ids.push_back(renderer().pixel_ids(x, y));
-        renderer().draw(f);
+        submitted_phased += renderer().draw(f).spheres;
         const render::Image got = renderer().read_image();
         EXPECT_TRUE(got.rgba == expected.rgba) << "the pixels differ";
         size_t k = 0;
@@ -497,6 +499,7 @@ TEST(GlRender, OcclusionPhasesChangeNothingDrawnOrPicked) {
             }
     }
     EXPECT_GT(phased, 0u) << "some template draw of the journey is drawn in phases at 320x180";
+    EXPECT_LT(submitted_phased, submitted_whole);
 }
 
 TEST(GlRender, ANewHighlightShadedIntoTheLastFrameIsTheFrameDrawnWithIt) {
