@@ -37,16 +37,19 @@ uniform float u_radius_scale;
 uniform bool u_points;         // this draw: one point per sphere (else six vertices per sphere)
 uniform float u_point_limit;   // largest sprite in pixels; 0: no point draw, every sphere a quad
 uniform vec2 u_viewport;       // pixels
-// Occlusion phases (frame::TemplateDraw::occlusion_phases): the max-depth
-// pyramid of what the layer holds before this phase (render/depth_pyramid.hpp),
-// its levels side by side in one texture.
+
+#include "impostor.glsl"
+
+#ifdef OCCLUSION_TEST
+// Occlusion phases (frame::TemplateDraw::occlusion_phases), in the program
+// variant built with OCCLUSION_TEST (the test costs every vertex, tested or
+// not: llvmpipe runs both sides of a branch): the max-depth pyramid of what
+// the layer holds before this phase (render/depth_pyramid.hpp), its levels
+// side by side in one texture.
 uniform highp usampler2D u_occlusion;
-uniform bool u_occlusion_on;
 uniform int u_occlusion_levels;
 uniform ivec2 u_occlusion_size;  // texels of level 0 (a multiple of the top level's 2^(levels - 1))
 const float kOcclusionBlockPx = 4.0;  // DepthPyramid::kBlockPx
-
-#include "impostor.glsl"
 
 // Whether a sphere cannot pass the depth test at any pixel: its nearest
 // point lies behind the farthest depth of every pyramid texel that its
@@ -71,6 +74,7 @@ bool occluded(vec3 c, float r) {
     float near_depth = ((u_proj[2][2] * z + u_proj[3][2]) / -z) * 0.5 + 0.5;
     return near_depth > far_depth + 1e-6;
 }
+#endif
 
 out vec3 v_centre;
 out vec3 v_ray;
@@ -122,7 +126,10 @@ void main() {
     // The mask id of an atom: its nucleotide, or its chain's core, in the nucleotide layer.
     uint nucleotide = local_nuc * u_parent_items + (protein ? u_parent_nucleotides + uint(chain) : uint(t1.y + 0.5));
     v_ids = uvec2(own, u_mask_mode == 1 ? nucleotide : a_ids.x);
-    bool culled = impostor_culled(c, r, u_near, u_far) || alpha <= 0.0 || r <= 0.0 || (u_occlusion_on && occluded(c, r));
+    bool culled = impostor_culled(c, r, u_near, u_far) || alpha <= 0.0 || r <= 0.0;
+#ifdef OCCLUSION_TEST
+    culled = culled || occluded(c, r);
+#endif
     vec2 sprite_centre = vec2(0.0);
     float sprite = 0.0;
     if (u_points || u_point_limit > 0.0) sprite = point_sprite(c, r, u_proj, u_viewport, sprite_centre);

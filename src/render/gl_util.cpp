@@ -66,8 +66,8 @@ std::string shader_prologue(GlApi api) {
     return "#version 330 core\n";
 }
 
-static GLuint compile(GlApi api, GLenum type, const std::string& name) {
-    const std::string src = shader_prologue(api) + shader_source(name);
+static GLuint compile(GlApi api, GLenum type, const std::string& name, const std::string& defines) {
+    const std::string src = shader_prologue(api) + defines + shader_source(name);
     const GLuint s = glCreateShader(type);
     const char* p = src.c_str();
     glShaderSource(s, 1, &p, nullptr);
@@ -82,9 +82,9 @@ static GLuint compile(GlApi api, GLenum type, const std::string& name) {
     return s;
 }
 
-static GLuint link(GlApi api, const std::string& vertex_file, const std::string& fragment_file) {
-    const GLuint v = compile(api, GL_VERTEX_SHADER, vertex_file);
-    const GLuint f = compile(api, GL_FRAGMENT_SHADER, fragment_file);
+static GLuint link(GlApi api, const std::string& vertex_file, const std::string& fragment_file, const std::string& defines) {
+    const GLuint v = compile(api, GL_VERTEX_SHADER, vertex_file, defines);
+    const GLuint f = compile(api, GL_FRAGMENT_SHADER, fragment_file, defines);
     const GLuint p = glCreateProgram();
     glAttachShader(p, v);
     glAttachShader(p, f);
@@ -102,8 +102,8 @@ static GLuint link(GlApi api, const std::string& vertex_file, const std::string&
     return p;
 }
 
-Program::Program(GlApi api, const std::string& vertex_file, const std::string& fragment_file)
-    : id_(link(api, vertex_file, fragment_file)) {}
+Program::Program(GlApi api, const std::string& vertex_file, const std::string& fragment_file, const std::string& defines)
+    : id_(link(api, vertex_file, fragment_file, defines)) {}
 Program::~Program() { glDeleteProgram(id_); }
 
 float point_sprite_limit(float wanted, float smallest) {

@@ -27,7 +27,8 @@ std::string shader_prologue(GlApi api);
 // their uniform locations once, after construction.
 class Program {
 public:
-    Program(GlApi api, const std::string& vertex_file, const std::string& fragment_file);
+    // defines: lines such as "#define X\n" after the prologue (a variant of the same files).
+    Program(GlApi api, const std::string& vertex_file, const std::string& fragment_file, const std::string& defines = "");
     ~Program();
     Program(const Program&) = delete;
     Program& operator=(const Program&) = delete;

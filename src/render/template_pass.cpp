@@ -62,21 +62,29 @@ GLuint table_texture(const std::vector<frame::TemplateItem>& items, size_t& byte
 
 }  // namespace
 
-TemplatePass::Shading::Shading(GlApi api, const char* fragment)
-    : prog(api, "template.vert", fragment), scene(prog), table(prog.uniform("u_template")), bases(prog.uniform("u_bases")),
+TemplatePass::Shading::Shading(GlApi api, const char* fragment, const char* defines)
+    : prog(api, "template.vert", fragment, defines), scene(prog), table(prog.uniform("u_template")), bases(prog.uniform("u_bases")),
       items(prog.uniform("u_items")), parent_items(prog.uniform("u_parent_items")), mask_mode(prog.uniform("u_mask_mode")),
       radius_scale(prog.uniform("u_radius_scale")), base_colours(prog.uniform("u_base_colours")),
       element_colours(prog.uniform("u_element_colours")), histone_colours(prog.uniform("u_histone_colours")),
       histone_alpha(prog.uniform("u_histone_alpha")), parent_nucleotides(prog.uniform("u_parent_nucleotides")),
       points(prog.uniform("u_points")), point_limit(prog.uniform("u_point_limit")), viewport(prog.uniform("u_viewport")),
-      id_base(prog.uniform("u_id_base")), occlusion(prog.uniform("u_occlusion")), occlusion_on(prog.uniform("u_occlusion_on")),
-      occlusion_levels(prog.uniform("u_occlusion_levels")), occlusion_size(prog.uniform("u_occlusion_size")) {}
+      id_base(prog.uniform("u_id_base")), occlusion(prog.uniform("u_occlusion")), occlusion_levels(prog.uniform("u_occlusion_levels")),
+      occlusion_size(prog.uniform("u_occlusion_size")) {}
 
 TemplatePass::TemplatePass(GlApi api) : quads_(api, "sphere.frag"), sprites_(api, "sprite.frag"), api_(api) {
     glGenVertexArrays(1, &vao_);
     glGenBuffers(1, &instances_);
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture_);
     point_limit_px_ = point_sprite_limit(kMaxSpritePx, kMinSpritePx);
+}
+
+const TemplatePass::Shading& TemplatePass::shading(bool points, bool tested) {
+    if (!tested) return points ? sprites_ : quads_;
+    constexpr const char* kTest = "#define OCCLUSION_TEST\n";
+    auto& s = points ? sprites_tested_ : quads_tested_;
+    if (!s) s.emplace(api_, points ? "sprite.frag" : "sphere.frag", kTest);
+    return *s;
 }
 
 TemplatePass::~TemplatePass() {
@@ -106,7 +114,8 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
         });
         // Both programs get the same uniforms; `points` and `limit` say
         // which spheres a draw takes (see template.vert).
-        auto use = [&](const Shading& sh, bool points, float limit, bool tested) {
+        auto use = [&](bool points, float limit, bool tested) {
+            const Shading& sh = shading(points, tested);
             sh.prog.use();
             sh.scene.set(v, l, t, d.fade);
             glUniform3fv(sh.base_colours, 6, &t.bases[0].r);
@@ -124,9 +133,8 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
             glUniform2f(sh.viewport, static_cast<float>(v.width), static_cast<float>(v.height));
             glUniform1i(sh.points, points ? 1 : 0);
             glUniform1f(sh.point_limit, limit);
-            glUniform1i(sh.occlusion, 2);
-            glUniform1i(sh.occlusion_on, tested ? 1 : 0);
             if (tested) {
+                glUniform1i(sh.occlusion, 2);
                 glUniform1i(sh.occlusion_levels, occlusion->pyramid->levels());
                 glUniform2i(sh.occlusion_size, occlusion->pyramid->level0_width(), occlusion->pyramid->level0_height());
             }
@@ -171,18 +179,18 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
             if (sprites_end > 0) {
                 set_instance_attributes(0);
                 if (api_ == GlApi::Desktop33) glEnable(GL_PROGRAM_POINT_SIZE);  // always on in ES
-                use(sprites_, true, point_limit_px_, tested);
+                use(true, point_limit_px_, tested);
                 glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(d.items), sprites_end);
                 ++draws;
                 if (big > 0) {
-                    use(quads_, false, point_limit_px_, tested);
+                    use(false, point_limit_px_, tested);
                     glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), big);
                     ++draws;
                 }
             }
             if (sprites_end < count) {
                 set_instance_attributes(static_cast<size_t>(sprites_end));
-                use(quads_, false, 0.0f, tested);
+                use(false, 0.0f, tested);
                 glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), count - sprites_end);
                 ++draws;
             }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "core/frame/frame.hpp"
@@ -38,13 +39,17 @@ private:
     // fragment shader pays a branch for the other (17% of the fibers-to-
     // nucleosomes frame, where the sphere pass shares sphere.frag).
     struct Shading {
-        Shading(GlApi api, const char* fragment);
+        Shading(GlApi api, const char* fragment, const char* defines = "");
         Program prog;
         SceneUniforms scene;
         GLint table, bases, items, parent_items, mask_mode, radius_scale, base_colours, element_colours, histone_colours,
-            histone_alpha, parent_nucleotides, points, point_limit, viewport, id_base, occlusion, occlusion_on, occlusion_levels, occlusion_size;
+            histone_alpha, parent_nucleotides, points, point_limit, viewport, id_base, occlusion, occlusion_levels, occlusion_size;
     };
     Shading quads_, sprites_;
+    // The same with the occlusion test (template.vert's OCCLUSION_TEST), made
+    // on the first phased draw.
+    std::optional<Shading> quads_tested_, sprites_tested_;
+    const Shading& shading(bool points, bool tested);
     GLuint vao_ = 0, instances_ = 0;
     std::vector<frame::NucleosomeInstance> list_;  // scratch: the instances of one phase
     GLint max_texture_ = 0;

@@ -329,9 +329,8 @@ std::vector<Range> linker_runs(const InstanceBlock& links, const Frustum& fr, st
 // the first holds the nearest instances until their silhouettes' boxes add
 // up to the screen rectangle they span together; each later phase is
 // kOcclusionPhaseGrowth times as many instances as all before it, so that
-// each is tested against a depth that covers more. None for a draw too
-// small to pay for the pyramids (measured, docs/BENCHMARKS.md).
-constexpr uint64_t kOcclusionMinSpheres = 50000;  // spheres in the draw
+// each is tested against a depth that covers more. None for a draw under
+// kOcclusionMinSpheres (frame.hpp).
 constexpr double kOcclusionPhaseGrowth = 3;
 
 std::vector<uint32_t> occlusion_phases(const TemplateDraw& d, const Frustum& fr, const Array<Vec3>& pos, double radius) {

@@ -197,6 +197,13 @@ struct TemplateDraw {
     std::vector<uint32_t> occlusion_phases;
 };
 
+// The smallest template draw drawn in occlusion phases (spheres): each phase
+// waits for the one before it and builds a pyramid, which the nucleotide
+// levels' draws (up to 150,000 spheres) do not win back: level 4 was 41%
+// slower with phases from 50,000 on; the atom levels 32-61% faster
+// (docs/BENCHMARKS.md).
+inline constexpr uint64_t kOcclusionMinSpheres = 500000;
+
 // The palette as the shaders hold it (kPaletteSize entries). Without an
 // overlay it is the chromosomes' (2 per chromosome index). With a track,
 // [0, kTrackBins) are the colour map's bins (or a colour track's colours),

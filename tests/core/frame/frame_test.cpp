@@ -685,7 +685,8 @@ TEST(Frame, LargeTemplateDrawsAreDrawnInOcclusionPhases) {
     // The atom levels' draws come in phases over their instances (nearest
     // first): the first holds the fewest whose silhouettes' boxes add up to
     // the screen they span, each later one three times all before it, the
-    // last ends at the instance count. Small draws have none.
+    // last ends at the instance count. Draws under kOcclusionMinSpheres
+    // (the nucleotide levels') have none.
     Journey j;
     size_t phased = 0;
     for (double s : {5.5, 6.0, 6.55, 7.0}) {
@@ -695,7 +696,7 @@ TEST(Frame, LargeTemplateDrawsAreDrawnInOcclusionPhases) {
         for (const frame::Layer& l : f.layers)
             for (const frame::TemplateDraw& d : l.templates) {
                 const auto& ph = d.occlusion_phases;
-                if (uint64_t{d.items} * d.visible.size() < 50000) {
+                if (uint64_t{d.items} * d.visible.size() < frame::kOcclusionMinSpheres) {
                     EXPECT_TRUE(ph.empty());
                     continue;
                 }
@@ -722,7 +723,7 @@ TEST(Frame, LargeTemplateDrawsAreDrawnInOcclusionPhases) {
     EXPECT_GT(phased, 0u) << "some atom draw of the mini genome is drawn in phases";
     const frame::Frame few = j.at(4.0, {640, 360});
     for (const frame::TemplateDraw& d : few.layers.back().templates) {
-        if (uint64_t{d.items} * d.visible.size() < 50000) {
+        if (uint64_t{d.items} * d.visible.size() < frame::kOcclusionMinSpheres) {
             EXPECT_TRUE(d.occlusion_phases.empty());
         }
     }
