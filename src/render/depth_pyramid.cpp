@@ -91,9 +91,8 @@ void DepthPyramid::build(const LayerTarget& g, int w, int h, GlRect valid) {
     check_gl("depth pyramid");
 }
 
-bool DepthPyramid::hides(const frame::View& v, const float centre[3], double radius) const {
+bool DepthPyramid::hides(const frame::View& v, const frame::Frustum& fr, const float centre[3], double radius) const {
     if (read_.empty()) return false;
-    const frame::Frustum fr(v);
     frame::PixelRect box;
     fr.extend(box, {centre[0], centre[1], centre[2]}, radius);
     if (box.empty() || box.area() >= static_cast<long long>(w_) * h_) return false;  // off screen, or around the eye

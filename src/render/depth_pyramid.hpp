@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/frame/culler.hpp"
 #include "core/frame/frame.hpp"
 #include "render/gl_util.hpp"
 #include "render/screen_passes.hpp"
@@ -34,8 +35,9 @@ public:
     // Whether a sphere (world nm) is hidden wherever it could be drawn: its
     // nearest point behind every texel of level kReadLevel (read back by
     // build) that its silhouette's box touches. Frustum::extend's box, a
-    // margin of 1e-5 in depth: conservative.
-    bool hides(const frame::View& v, const float centre[3], double radius) const;
+    // margin of 1e-5 in depth: conservative. `fr` is Frustum(v), made once
+    // by the caller for all its spheres.
+    bool hides(const frame::View& v, const frame::Frustum& fr, const float centre[3], double radius) const;
     static constexpr int kReadLevel = 3;  // 32 pixels a texel: a few kB to read back
     GLuint texture() const { return tex_; }  // the atlas of the levels (see allocate)
     int levels() const { return levels_; }

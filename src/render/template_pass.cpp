@@ -16,16 +16,6 @@ namespace {
 // where six vertices are a small part of a sphere's cost (chosen, not tuned).
 constexpr float kMaxSpritePx = 128;
 constexpr float kMinSpritePx = 8;  // a smaller GL limit: quads only
-// Below this typical (median) sphere size a sprite costs llvmpipe more than
-// the quad it saves: small quads take its fast small-triangle path. Atoms
-// gain at every size: their vertex stage fetches from a 12,000-sphere
-// table, six times per sphere with quads (measured, docs/BENCHMARKS.md).
-#ifdef __EMSCRIPTEN__
-constexpr float kNucleotideSpriteMinPx = 0;
-#else
-constexpr float kNucleotideSpriteMinPx = 6;
-#endif
-constexpr float kAtomSpriteMinPx = 0;
 
 // Tags that make the two tables' GPU cache keys from the template's key.
 constexpr uint64_t kNucleotideTableTag = 0x4e55434cull;  // "NUCL"
@@ -164,34 +154,32 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
         auto first_below = [](const std::vector<float>& px, float limit) {
             return static_cast<GLsizei>(std::upper_bound(px.begin(), px.end(), limit, std::greater<>()) - px.begin());
         };
-        const float sprite_min = d.atoms ? kAtomSpriteMinPx : kNucleotideSpriteMinPx;
-        const GLsizei all_sprites_end = point_limit_px_ > 0 ? first_below(d.typical_px, sprite_min) : 0;
-        const GLsizei all_big = point_limit_px_ > 0 ? first_below(d.largest_px, point_limit_px_ - 1) : 0;
-        // A list of instances (uploaded, from the first) in three spans (the
-        // frame lists the largest on screen first): [0, sprites_end) as point
-        // sprites, each sphere too large for one left out; [0, big) as quads
-        // for those spheres; and [sprites_end, count), whose spheres are too
-        // small for sprites to pay, as quads.
-        auto draw_list = [&](const std::vector<frame::NucleosomeInstance>& list, GLsizei sprites_end, GLsizei big, bool tested) {
-            const auto count = static_cast<GLsizei>(list.size());
-            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(list.size() * sizeof(frame::NucleosomeInstance)), list.data(),
-                         GL_STREAM_DRAW);
-            if (sprites_end > 0) {
-                set_instance_attributes(0);
+        // Every sphere a point sprite, where the GL allows them; the frame
+        // lists the largest on screen first, so those too large for a
+        // sprite are a prefix of the instances [0, big), drawn as quads as
+        // well. (Quads for small nucleotides, llvmpipe's small-triangle
+        // path, were once faster; no longer at any level, docs/BENCHMARKS.md.)
+        const bool sprites = point_limit_px_ > 0;
+        const GLsizei all_big = sprites ? first_below(d.largest_px, point_limit_px_ - 1) : 0;
+        // A list of instances (uploaded, from the first): all as sprites, each
+        // sphere too large for one left out, and [0, big) as quads for those;
+        // or, without sprites, all as quads.
+        auto draw_list = [&](const frame::NucleosomeInstance* list, GLsizei count, GLsizei big, bool tested) {
+            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count * sizeof(frame::NucleosomeInstance)), list, GL_STREAM_DRAW);
+            set_instance_attributes(0);
+            if (sprites) {
                 if (api_ == GlApi::Desktop33) glEnable(GL_PROGRAM_POINT_SIZE);  // always on in ES
                 use(true, point_limit_px_, tested);
-                glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(d.items), sprites_end);
+                glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(d.items), count);
                 ++draws;
                 if (big > 0) {
                     use(false, point_limit_px_, tested);
                     glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), big);
                     ++draws;
                 }
-            }
-            if (sprites_end < count) {
-                set_instance_attributes(static_cast<size_t>(sprites_end));
+            } else {
                 use(false, 0.0f, tested);
-                glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), count - sprites_end);
+                glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), count);
                 ++draws;
             }
         };
@@ -201,25 +189,31 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
         // back level), their spheres in the vertex stage.
         const auto count = static_cast<GLsizei>(d.visible.size());
         const bool phased = occlusion && !d.occlusion_phases.empty();
+        if (!phased) {  // the frame's list as it is
+            if (count > 0) draw_list(d.visible.data(), count, all_big, false);
+            n += uint64_t{d.items} * d.visible.size();
+            check_gl("template pass");
+            continue;
+        }
+        const frame::Frustum frustum(v);
         std::vector<frame::NucleosomeInstance>& list = list_;
         GLsizei from = 0;
         for (size_t k = 0; from < count; ++k) {
-            const GLsizei to = phased && k < d.occlusion_phases.size() ? std::clamp(static_cast<GLsizei>(d.occlusion_phases[k]), from, count) : count;
+            const GLsizei to = k < d.occlusion_phases.size() ? std::clamp(static_cast<GLsizei>(d.occlusion_phases[k]), from, count) : count;
             if (to == from) continue;
-            const bool tested = from > 0 && phased;
+            const bool tested = from > 0;
             if (tested) {
                 occlusion->build();
                 bind_draw_state(occlusion->pyramid->texture());
             }
             list.clear();
-            GLsizei sprites_end = 0, big = 0;
+            GLsizei big = 0;
             for (GLsizei i = from; i < to; ++i) {
-                if (tested && occlusion->pyramid->hides(v, d.visible[static_cast<size_t>(i)].pos, tt.radius)) continue;
+                if (tested && occlusion->pyramid->hides(v, frustum, d.visible[static_cast<size_t>(i)].pos, tt.radius)) continue;
                 list.push_back(d.visible[static_cast<size_t>(i)]);
-                if (i < all_sprites_end) ++sprites_end;
-                if (i < std::min(all_sprites_end, all_big)) ++big;
+                if (i < all_big) ++big;
             }
-            if (!list.empty()) draw_list(list, sprites_end, big, tested);
+            if (!list.empty()) draw_list(list.data(), static_cast<GLsizei>(list.size()), big, tested);
             n += uint64_t{d.items} * list.size();
             from = to;
         }

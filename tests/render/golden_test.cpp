@@ -416,6 +416,39 @@ TEST(GlEs, Gles30DrawsTheSameFrames) {
     gl().context.make_current();  // for the tests after this one in the same process
 }
 
+namespace {
+
+// What a frame drew: its pixels and the ids at every `step`-th pixel.
+struct Drawn {
+    render::Image image;
+    std::vector<frame::PixelIds> ids;
+    uint64_t spheres = 0;
+};
+
+Drawn draw_and_read(const frame::Frame& f, int step) {
+    Drawn out;
+    out.spheres = renderer().draw(f).spheres;
+    out.image = renderer().read_image();
+    for (int y = 0; y < kH; y += step)
+        for (int x = 0; x < kW; x += step) out.ids.push_back(renderer().pixel_ids(x, y));
+    return out;
+}
+
+// Two drawings are the same picture with the same picks.
+void expect_same_drawing(const Drawn& got, const Drawn& expected, int step) {
+    EXPECT_TRUE(got.image.rgba == expected.image.rgba) << "the pixels differ";
+    ASSERT_EQ(got.ids.size(), expected.ids.size());
+    size_t k = 0;
+    for (int y = 0; y < kH; y += step)
+        for (int x = 0; x < kW; x += step, ++k) {
+            ASSERT_EQ(got.ids[k].size(), expected.ids[k].size());
+            for (size_t li = 0; li < got.ids[k].size(); ++li)
+                EXPECT_EQ(got.ids[k][li], expected.ids[k][li]) << "layer " << li << " at " << x << "," << y;
+        }
+}
+
+}  // namespace
+
 TEST(GlRender, ScissorAndOcclusionCullingChangeNothingDrawnOrPicked) {
     // Each layer drawn only in its screen rectangle, and the spheres hidden
     // behind others left out, give the same pixels and the same picks as the
@@ -444,22 +477,8 @@ TEST(GlRender, ScissorAndOcclusionCullingChangeNothingDrawnOrPicked) {
                 d.visible = std::move(all);
             }
         }
-        renderer().draw(whole);
-        const render::Image expected = renderer().read_image();
-        std::vector<frame::PixelIds> expected_ids;
-        for (int y = 0; y < kH; y += 6)
-            for (int x = 0; x < kW; x += 6) expected_ids.push_back(renderer().pixel_ids(x, y));
-        renderer().draw(f);
-        const render::Image got = renderer().read_image();
-        EXPECT_TRUE(got.rgba == expected.rgba) << "the pixels differ";
-        size_t k = 0;
-        for (int y = 0; y < kH; y += 6)
-            for (int x = 0; x < kW; x += 6, ++k) {
-                const frame::PixelIds ids = renderer().pixel_ids(x, y);
-                ASSERT_EQ(ids.size(), expected_ids[k].size());
-                for (size_t li = 0; li < ids.size(); ++li)
-                    EXPECT_EQ(ids[li], expected_ids[k][li]) << "layer " << li << " at " << x << "," << y;
-            }
+        const Drawn expected = draw_and_read(whole, 6);
+        expect_same_drawing(draw_and_read(f, 6), expected, 6);
     }
     EXPECT_GT(bounded, 0u) << "some layer covers less than the viewport";
     EXPECT_GT(culled, 0u) << "some draw of the journey is occlusion-culled at 320x180";
@@ -481,22 +500,11 @@ TEST(GlRender, OcclusionPhasesChangeNothingDrawnOrPicked) {
         for (auto& l : whole.layers)
             for (auto& d : l.templates)
                 if (!d.occlusion_phases.empty()) ++phased, d.occlusion_phases.clear();
-        submitted_whole += renderer().draw(whole).spheres;
-        const render::Image expected = renderer().read_image();
-        std::vector<frame::PixelIds> expected_ids;
-        for (int y = 0; y < kH; y += 3)
-            for (int x = 0; x < kW; x += 3) expected_ids.push_back(renderer().pixel_ids(x, y));
-        submitted_phased += renderer().draw(f).spheres;
-        const render::Image got = renderer().read_image();
-        EXPECT_TRUE(got.rgba == expected.rgba) << "the pixels differ";
-        size_t k = 0;
-        for (int y = 0; y < kH; y += 3)
-            for (int x = 0; x < kW; x += 3, ++k) {
-                const frame::PixelIds ids = renderer().pixel_ids(x, y);
-                ASSERT_EQ(ids.size(), expected_ids[k].size());
-                for (size_t li = 0; li < ids.size(); ++li)
-                    EXPECT_EQ(ids[li], expected_ids[k][li]) << "layer " << li << " at " << x << "," << y;
-            }
+        const Drawn expected = draw_and_read(whole, 3);
+        const Drawn got = draw_and_read(f, 3);
+        expect_same_drawing(got, expected, 3);
+        submitted_whole += expected.spheres;
+        submitted_phased += got.spheres;
     }
     EXPECT_GT(phased, 0u) << "some template draw of the journey is drawn in phases at 320x180";
     EXPECT_LT(submitted_phased, submitted_whole);

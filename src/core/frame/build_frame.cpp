@@ -409,7 +409,6 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
                                    : seen.size();
     auto fill = [&](TemplateDraw& t, size_t from, size_t to) {
         const double largest = t.atoms ? tables->largest_atom : t.coarse ? tables->largest_coarse : tables->largest_nucleotide;
-        const double typical = t.atoms ? tables->median_atom : t.coarse ? tables->median_coarse : tables->median_nucleotide;
         for (size_t k = from; k < to; ++k) {
             const uint32_t i = seen[k].i;
             NucleosomeInstance n{};
@@ -419,7 +418,6 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
             n.colour = colour(i);
             t.visible.push_back(n);
             t.largest_px.push_back(static_cast<float>(std::min(1e30, fr.largest_px(pos[i], tables->radius, largest))));
-            t.typical_px.push_back(static_cast<float>(std::min(1e30, fr.axis_px(pos[i], typical))));
         }
         // Rounding must not undo the order the renderer's spans rely on: raise
         // a bound to the one after it where needed (still a bound).

@@ -184,7 +184,6 @@ struct TemplateDraw {
     float histone_alpha = 0;    // coverage of the histone spheres (--histones; 0: not drawn)
     std::vector<NucleosomeInstance> visible;  // largest on screen first
     std::vector<float> largest_px;  // per visible instance: bound on its spheres' size on screen (pixels), descending
-    std::vector<float> typical_px;  // per visible instance: its median sphere's size on the view axis (pixels), descending
     MaskId mask = MaskId::Nucleosome;  // or Nucleotide (atoms over nucleotides)
     Fade fade;                         // in nucleosome indices
     // Occlusion in phases (a large draw only; empty: none): the ends of the

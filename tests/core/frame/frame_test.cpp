@@ -555,7 +555,6 @@ TEST(Frame, FarNucleosomesOfTheAtomLayerAreDrawnAsTheirNucleotides) {
     EXPECT_EQ(lod.items, atoms.tables->nucleotide_count + atoms.tables->cores);
     EXPECT_GE(lod.id_base, atoms.id_base + atoms.fade.scope.size() * atoms.items);
     EXPECT_EQ(lod.mask, atoms.mask);
-    ASSERT_EQ(lod.typical_px.size(), lod.visible.size());
     EXPECT_TRUE(std::is_sorted(lod.largest_px.rbegin(), lod.largest_px.rend()));
     // A LOD id resolves to a nucleotide of its nucleosome.
     const uint32_t nuc = lod.visible.front().nucleosome;
@@ -662,9 +661,6 @@ TEST(Frame, TemplateInstancesLargestOnScreenFirst) {
         ASSERT_EQ(d.largest_px.size(), d.visible.size());
         ASSERT_GT(d.visible.size(), 5u);
         EXPECT_TRUE(std::is_sorted(d.largest_px.rbegin(), d.largest_px.rend())) << s;
-        ASSERT_EQ(d.typical_px.size(), d.visible.size());
-        EXPECT_TRUE(std::is_sorted(d.typical_px.rbegin(), d.typical_px.rend())) << s;  // the same order: by distance
-        for (size_t k = 0; k < d.visible.size(); ++k) EXPECT_LT(d.typical_px[k], d.largest_px[k]);
         const frame::Frustum fr(f.view);
         const auto& t = *d.tables;
         const float largest = d.atoms ? t.largest_atom : t.largest_nucleotide;
