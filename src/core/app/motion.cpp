@@ -6,17 +6,24 @@
 
 namespace st::app {
 
+namespace {
+
+constexpr int kLastDivisor = static_cast<int>(std::size(kMotionDivisors)) - 1;
+
+}  // namespace
+
 frame::Viewport MotionQuality::size(int w, int h, bool full) const {
     constexpr int kMinSidePx = 16;
-    const double div = full ? 1.0 : kMotionDivisors[step_];
+    const double div = full ? 1.0 : kMotionDivisors[std::min(step_, kLastDivisor)];
     return {std::max(kMinSidePx, static_cast<int>(std::lround(w / div))), std::max(kMinSidePx, static_cast<int>(std::lround(h / div)))};
 }
 
 scale::ScaleParams MotionQuality::params(const scale::ScaleParams& p, bool full) const {
     scale::ScaleParams q = p;
     if (!full) {
-        q.atom_lod_px = std::max(q.atom_lod_px, kMotionAtomLodPx);
-        q.nucleotide_lod_px = std::max(q.nucleotide_lod_px, kMotionNucleotideLodPx);
+        const double k = kMotionLodScales[std::max(0, step_ - kLastDivisor)];
+        q.atom_lod_px = std::max(q.atom_lod_px, kMotionAtomLodPx * k);
+        q.nucleotide_lod_px = std::max(q.nucleotide_lod_px, kMotionNucleotideLodPx * k);
     }
     return q;
 }
@@ -26,8 +33,7 @@ void MotionQuality::drop_ssao(frame::Frame& f) {
 }
 
 void MotionQuality::adapt(double ms) {
-    const int last = static_cast<int>(std::size(kMotionDivisors)) - 1;
-    if (ms > budget_ms_ * kMotionCoarserAbove && step_ < last) ++step_;
+    if (ms > budget_ms_ * kMotionCoarserAbove && step_ < kLastStep) ++step_;
     else if (ms < budget_ms_ * kMotionFinerBelow && step_ > 0) --step_;
 }
 

@@ -2,13 +2,16 @@
 // window, the page): motion frames at the view's size divided by one of
 // kMotionDivisors, chosen to keep them near the viewer's budget, without
 // SSAO and with fewer spheres (far atoms as nucleotides, far nucleotides
-// from the coarse table); then one full-quality frame: kSettleSeconds after
+// from the coarse table; past the smallest size, still over the budget,
+// more of them: kMotionLodScales); then one full-quality frame: kSettleSeconds after
 // the last input (a wheel notch, a key or a move may be followed by more),
 // or at once when it let go of a drag. GL-free: the viewers draw what it says.
 #pragma once
 
 #include "core/frame/frame.hpp"
 #include "core/scale/params.hpp"
+
+#include <iterator>
 
 namespace st::app {
 
@@ -17,6 +20,10 @@ inline constexpr double kMotionDivisors[] = {1, 1.5, 2, 3, 4, 6};
 inline constexpr int kMotionStartStep = 2;             // index into kMotionDivisors of the first motion frame
 inline constexpr double kMotionAtomLodPx = 3;          // nucleosomes whose atoms are under 3 px drawn as nucleotides
 inline constexpr double kMotionNucleotideLodPx = 2;    // and those whose nucleotides are under 2 px with a third of them
+// The steps after the last divisor: both LOD sizes above times these (the
+// atoms level's motion frames are bound by their spheres' vertices, not
+// their pixels, at the smallest size).
+inline constexpr double kMotionLodScales[] = {1, 2, 4};
 inline constexpr double kMotionCoarserAbove = 1.2;     // of the budget: the next motion frame coarser
 inline constexpr double kMotionFinerBelow = 0.45;      // of the budget: the next motion frame finer
 
@@ -36,8 +43,10 @@ public:
     scale::ScaleParams params(const scale::ScaleParams& p, bool full) const;
     // Without SSAO (motion frames, or SSAO turned off).
     static void drop_ssao(frame::Frame& f);
-    // After a motion frame that cost ms: coarser over the budget, finer well under it.
+    // After a motion frame that cost ms: coarser over the budget, finer well
+    // under it: over the divisors, then over the LOD scales.
     void adapt(double ms);
+    static constexpr int kLastStep = static_cast<int>(std::size(kMotionDivisors) + std::size(kMotionLodScales)) - 2;
     int step() const { return step_; }
     double budget_ms() const { return budget_ms_; }
 

@@ -631,12 +631,34 @@ TEST(MotionQuality, MotionFramesAreSmallerAndLighterAndFollowTheBudget) {
     EXPECT_EQ(m.params(p, false).atom_lod_px, 8);
     m.adapt(100);  // within the band: unchanged
     EXPECT_EQ(m.step(), app::kMotionStartStep);
-    for (int i = 0; i < 20; ++i) m.adapt(500);
-    EXPECT_EQ(m.step(), static_cast<int>(std::size(app::kMotionDivisors)) - 1);
+    // Over the budget: the divisors first, one step a frame, the smallest
+    // size with the motion LODs as they are ...
+    const int last_divisor = static_cast<int>(std::size(app::kMotionDivisors)) - 1;
+    p.atom_lod_px = 0.5;
+    while (m.step() < last_divisor) {
+        const int before = m.step();
+        m.adapt(500);
+        EXPECT_EQ(m.step(), before + 1);
+    }
     EXPECT_EQ(m.size(1280, 720, false).width, 213);
     EXPECT_EQ(m.size(40, 30, false).height, 16);  // never under 16 px
+    EXPECT_EQ(m.params(p, false).atom_lod_px, app::kMotionAtomLodPx);
+    // ... then at that size, ever more atoms and nucleotides stand in, up
+    // to the last scale, where it stays.
+    for (int i = 0; i < 20; ++i) m.adapt(500);
+    EXPECT_EQ(m.step(), app::MotionQuality::kLastStep);
+    EXPECT_EQ(m.size(1280, 720, false).width, 213);
+    const double most = app::kMotionLodScales[std::size(app::kMotionLodScales) - 1];
+    EXPECT_GT(most, 1);
+    EXPECT_EQ(m.params(p, false).atom_lod_px, app::kMotionAtomLodPx * most);
+    EXPECT_EQ(m.params(p, false).nucleotide_lod_px, app::kMotionNucleotideLodPx * most);
+    EXPECT_EQ(m.params(p, true).atom_lod_px, 0.5);  // full frames never
+    // Well under it: back the same way, the LODs first.
+    m.adapt(10);
+    EXPECT_EQ(m.params(p, false).atom_lod_px, app::kMotionAtomLodPx * app::kMotionLodScales[std::size(app::kMotionLodScales) - 2]);
     for (int i = 0; i < 20; ++i) m.adapt(10);
     EXPECT_EQ(m.step(), 0);
+    EXPECT_EQ(m.params(p, false).atom_lod_px, app::kMotionAtomLodPx);
     EXPECT_EQ(m.size(1280, 720, false).width, 1280);
     frame::Frame f;
     f.layers.resize(2);
