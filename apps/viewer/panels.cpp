@@ -546,10 +546,10 @@ void Viewer::draw_tool_marks() {
 }
 
 void Viewer::draw_tooltip() {
-    if (hover_.title.empty() || ImGui::GetIO().WantCaptureMouse || (input_ && input_->dragging())) return;
+    if (hover_.description().title.empty() || ImGui::GetIO().WantCaptureMouse || (input_ && input_->dragging())) return;
     ImGui::BeginTooltip();
-    ImGui::TextUnformatted(hover_.title.c_str());
-    for (const auto& l : hover_.lines) ImGui::TextDisabled("%s", l.c_str());
+    ImGui::TextUnformatted(hover_.description().title.c_str());
+    for (const auto& l : hover_.description().lines) ImGui::TextDisabled("%s", l.c_str());
     ImGui::EndTooltip();
 }
 

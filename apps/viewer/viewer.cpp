@@ -86,11 +86,6 @@ std::optional<app::KeyEvent> key_event(int key, int mods) {
     return k;
 }
 
-bool same_target(const std::optional<app::ClickTarget>& a, const std::optional<app::ClickTarget>& b) {
-    if (a.has_value() != b.has_value()) return false;
-    return !a || (a->level == b->level && a->element == b->element);
-}
-
 std::string timestamped(const char* stem, const char* ext) {
     const std::time_t t = std::time(nullptr);
     char buf[32];
@@ -224,7 +219,7 @@ void Viewer::frame_loop() {
                 input_.emplace(*nav_);
                 renderer_ = std::make_unique<render::Renderer>(*ctx_, frame::Viewport{std::max(16, fb_w_), std::max(16, fb_h_)});
                 have_frame_ = false;
-                hover_target_.reset();
+                hover_.reset();
                 dirty_ = true;
                 if (!first) error_.clear();
                 status_ = fmt::format("loaded {}", genome_name_);
@@ -288,7 +283,7 @@ void Viewer::render_view(bool full) {
     const int w = size.width, h = size.height;
     renderer_->resize(size);
     const auto t0 = Clock::now();
-    plan::RenderPlan p = nav_->hover_plan(*genome_, params_, hover_target_);
+    plan::RenderPlan p = nav_->hover_plan(*genome_, params_, hover_.target());
     frame_ = frame::build_frame(*genome_, p, motion_.params(params_, full), assets_->get(), size, *cache_);
     blank_ = p.blank() ? fmt::format("{}: this genome has no data for this level (its finest level is {}){}",
                                      scale::info(p.level).name, level_name(genome_->finest()),
@@ -312,7 +307,7 @@ void Viewer::render_view(bool full) {
     frames_.push_back({std::chrono::duration<double>(t2 - started_).count(), frame_ms_, std::chrono::duration<double>(t2 - last_input_).count(),
                        full, w, h});
     if (full) {
-        cursor_moved_ = true;  // what is under the cursor may have changed (only full frames: no ping-pong with motion frames)
+        hover_.moved();  // what is under the cursor may have changed (only full frames: no ping-pong with motion frames)
 #if defined(__GLIBC__)
         // The motion frames' render targets change size with the budget: hand
         // the freed memory back once the view has settled (glibc keeps it).
@@ -340,22 +335,12 @@ void Viewer::update_hover() {
     const bool over_ui = ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse && !scripted_;
     const bool inside = cursor_x_ >= 0 && cursor_y_ >= 0 && cursor_x_ < win_w_ && cursor_y_ < win_h_;
     if (over_ui || !inside || (input_ && input_->dragging())) {
-        if (hover_target_) {
-            hover_target_.reset();
-            dirty_ = true;
-        }
-        hover_ = {};
+        if (hover_.clear()) dirty_ = true;
         return;
     }
-    if (!cursor_moved_) return;
-    cursor_moved_ = false;
-    const auto hit = pick_at(cursor_x_, cursor_y_);
-    const auto t = nav_->click_target(*genome_, hit);
-    hover_ = app::describe(*genome_, hit, genes_->fits(genome_->assembly) ? genes_ : nullptr, opt_.view.template_file.empty());
-    if (!same_target(t, hover_target_)) {
-        hover_target_ = t;
+    if (hover_.update(*genome_, *nav_, [&] { return pick_at(cursor_x_, cursor_y_); }, genes_->fits(genome_->assembly) ? genes_ : nullptr,
+                      opt_.view.template_file.empty()))
         rehighlight();
-    }
 }
 
 // A new highlight: while the view moves (or a frame is due) the next frame
@@ -366,7 +351,7 @@ void Viewer::rehighlight() {
         dirty_ = true;
         return;
     }
-    frame::set_highlight(frame_, nav_->hover_plan(*genome_, params_, hover_target_));
+    frame::set_highlight(frame_, nav_->hover_plan(*genome_, params_, hover_.target()));
     const auto t0 = Clock::now();
     renderer_->recomposite(frame_);
     glFinish();
@@ -377,7 +362,7 @@ void Viewer::rehighlight() {
 void Viewer::on_cursor(double x, double y) {
     cursor_x_ = x;
     cursor_y_ = y;
-    cursor_moved_ = true;
+    hover_.moved();
     if (!input_) return;
     const bool was = input_->dragging();
     input_->move(x, y, win_h_);
@@ -446,7 +431,7 @@ void Viewer::handle(const app::AppAction& a) {
             } catch (const std::exception& e) {
                 set_error(e.what());
             }
-            hover_target_.reset();
+            hover_.reset();
             dirty_ = true;
             break;
         }
@@ -517,7 +502,7 @@ void Viewer::do_search(const std::string& text) {
         status_ = "found " + hit.label;
         search_hint_.clear();
         error_.clear();
-        hover_target_.reset();
+        hover_.reset();
         dirty_ = true;
         last_input_ = Clock::now();
     } catch (const std::exception& e) {

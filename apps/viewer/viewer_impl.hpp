@@ -14,6 +14,7 @@
 #include "core/app/camera_path.hpp"
 #include "core/app/describe.hpp"
 #include "core/app/genes.hpp"
+#include "core/app/hover.hpp"
 #include "core/app/input.hpp"
 #include "core/app/motion.hpp"
 #include "core/app/navigator.hpp"
@@ -134,9 +135,7 @@ private:
     Clock::time_point last_input_ = Clock::now(), last_tick_ = Clock::now();
     Clock::time_point released_at_{};  // of the last button let go (== last_input_: nothing since)
     double cursor_x_ = -1, cursor_y_ = -1;
-    bool cursor_moved_ = false;
-    std::optional<app::ClickTarget> hover_target_;
-    app::Description hover_;
+    app::Hover hover_;  // what is under the cursor: the tooltip and the highlight's target
 
     // UI state
     std::string error_;

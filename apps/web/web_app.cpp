@@ -26,11 +26,6 @@ using json = nlohmann::json;
 
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-bool same_target(const std::optional<app::ClickTarget>& a, const std::optional<app::ClickTarget>& b) {
-    if (a.has_value() != b.has_value()) return false;
-    return !a || (a->level == b->level && a->element == b->element);
-}
-
 std::string hex(frame::Rgb c) {
     auto b = [](float v) { return static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)); };
     return fmt::format("#{:02x}{:02x}{:02x}", b(c.r), b(c.g), b(c.b));
@@ -143,8 +138,7 @@ void WebApp::install(Genome g, const std::string& name, const std::vector<std::s
     input_.emplace(*nav_);
     if (ctx_ && width_ >= 16 && height_ >= 16) renderer_ = std::make_unique<render::Renderer>(*ctx_, frame::Viewport{width_, height_});
     have_frame_ = false;
-    hover_target_.reset();
-    hover_ = {};
+    hover_.reset();
     if (!first) error_.clear();
     status_ = "loaded " + name;
     touch();
@@ -212,7 +206,7 @@ void WebApp::render_view(bool full) {
     const int w = size.width, h = size.height;
     renderer_->resize(size);
     const auto t0 = Clock::now();
-    plan::RenderPlan p = nav_->hover_plan(*genome_, params_, hover_target_);
+    plan::RenderPlan p = nav_->hover_plan(*genome_, params_, hover_.target());
     frame_ = frame::build_frame(*genome_, p, motion_.params(params_, full), assets_, size, *cache_);
     blank_ = p.blank() ? fmt::format("{}: this genome has no data for this level (its finest level is {})", scale::info(p.level).name,
                                      level_name(genome_->finest()))
@@ -230,7 +224,7 @@ void WebApp::render_view(bool full) {
     have_frame_ = true;
     frame_full_ = full;
     dirty_ = false;
-    if (full) cursor_moved_ = true;
+    if (full) hover_.moved();
     scale_history_.push_back(p.scale);
 }
 
@@ -249,22 +243,12 @@ frame::PickResult WebApp::pick_at(double x, double y) {
 void WebApp::update_hover() {
     const bool inside = cursor_x_ >= 0 && cursor_y_ >= 0 && cursor_x_ < width_ && cursor_y_ < height_;
     if (!inside || (input_ && input_->dragging())) {
-        if (hover_target_) {
-            hover_target_.reset();
-            dirty_ = true;
-        }
-        hover_ = {};
+        if (hover_.clear()) dirty_ = true;
         return;
     }
-    if (!cursor_moved_) return;
-    cursor_moved_ = false;
-    const auto hit = pick_at(cursor_x_, cursor_y_);
-    const auto t = nav_->click_target(*genome_, hit);
-    hover_ = app::describe(*genome_, hit, genes_->fits(genome_->assembly) ? genes_ : nullptr, true);
-    if (!same_target(t, hover_target_)) {
-        hover_target_ = t;
+    if (hover_.update(*genome_, *nav_, [&] { return pick_at(cursor_x_, cursor_y_); }, genes_->fits(genome_->assembly) ? genes_ : nullptr,
+                      true))
         rehighlight();
-    }
 }
 
 // A new highlight: while the view moves (or a frame is due) the next frame
@@ -275,7 +259,7 @@ void WebApp::rehighlight() {
         dirty_ = true;
         return;
     }
-    frame::set_highlight(frame_, nav_->hover_plan(*genome_, params_, hover_target_));
+    frame::set_highlight(frame_, nav_->hover_plan(*genome_, params_, hover_.target()));
     const auto t0 = Clock::now();
     renderer_->recomposite(frame_);
     glFinish();
@@ -286,7 +270,7 @@ void WebApp::rehighlight() {
 void WebApp::mouse_move(double x, double y) {
     cursor_x_ = x / css_per_px_;
     cursor_y_ = y / css_per_px_;
-    cursor_moved_ = true;
+    hover_.moved();
     if (!input_) return;
     const bool was = input_->dragging();
     input_->move(cursor_x_, cursor_y_, height_);
@@ -295,7 +279,7 @@ void WebApp::mouse_move(double x, double y) {
 
 void WebApp::mouse_leave() {
     cursor_x_ = cursor_y_ = -1;
-    cursor_moved_ = true;
+    hover_.moved();
 }
 
 void WebApp::mouse_button(int button, bool down, double x, double y) {
@@ -338,7 +322,7 @@ void WebApp::handle(const app::AppAction& a) {
     } catch (const std::exception& e) {
         error_ = e.what();
     }
-    hover_target_.reset();
+    hover_.reset();
     touch();
 }
 
@@ -349,7 +333,7 @@ std::string WebApp::search(const std::string& text) {
         nav_->focus_on(*genome_, hit.spec, params_, static_cast<double>(scale::Semantic::Chromosome));
         status_ = "found " + hit.label;
         error_.clear();
-        hover_target_.reset();
+        hover_.reset();
         touch();
         return "";
     } catch (const std::exception& e) {
@@ -479,7 +463,7 @@ std::string WebApp::state_json() const {
         s["focus"]["band"] = app::Cytobands::builtin().band_at(chrom.name, static_cast<uint32_t>(std::max<int64_t>(spec.bp, 0)));
         s["moving"] = moving();
     }
-    s["hover"] = {{"title", hover_.title}, {"lines", hover_.lines}};
+    s["hover"] = {{"title", hover_.description().title}, {"lines", hover_.description().lines}};
     s["frame"] = {{"ms", frame_ms_}, {"build_ms", build_ms_}, {"full_ms", full_ms_}, {"full", frame_full_}, {"width", frame_w_},
                   {"height", frame_h_}, {"spheres", spheres_}, {"count", frames_}};
     s["blank"] = blank_;

@@ -14,6 +14,7 @@
 
 #include "core/app/describe.hpp"
 #include "core/app/genes.hpp"
+#include "core/app/hover.hpp"
 #include "core/app/input.hpp"
 #include "core/app/motion.hpp"
 #include "core/app/navigator.hpp"
@@ -157,9 +158,7 @@ private:
     Clock::time_point released_at_{};  // of the last button let go (== last_input_: nothing since)
     bool recomposited_ = false;        // the last frame was shaded again this tick: present it
     double cursor_x_ = -1, cursor_y_ = -1;  // device pixels
-    bool cursor_moved_ = false;
-    std::optional<app::ClickTarget> hover_target_;
-    app::Description hover_;
+    app::Hover hover_;  // what is under the cursor: the tooltip and the highlight's target
     std::string error_, status_, blank_;
     render::Image shot_;
     std::unique_ptr<synth::GenerationJob> job_;

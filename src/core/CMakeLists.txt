@@ -176,6 +176,7 @@ add_library(st_app STATIC
   app/input.cpp
   app/script.cpp
   app/motion.cpp
+  app/hover.cpp
   app/camera_path.cpp)
 target_include_directories(st_app PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${FAST_FLOAT_INCLUDE})
 target_link_libraries(st_app PUBLIC st_core st_frame PRIVATE st_warnings nlohmann_json::nlohmann_json)

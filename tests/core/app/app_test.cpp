@@ -8,6 +8,7 @@
 #include "core/app/camera_path.hpp"
 #include "core/app/describe.hpp"
 #include "core/app/genes.hpp"
+#include "core/app/hover.hpp"
 #include "core/app/input.hpp"
 #include "core/app/motion.hpp"
 #include "core/app/navigator.hpp"
@@ -343,6 +344,48 @@ TEST(Navigator, TheHoverPlanIsThePlanWithTheHoverHighlighted) {
         EXPECT_EQ(got.layers[i].highlight[0].end, want.layers[i].highlight[0].end);
         EXPECT_FLOAT_EQ(got.layers[i].highlight_amount, app::kHoverHighlight);
     }
+}
+
+TEST(Hover, PicksAgainOnlyAfterAMoveAndSaysWhenTheHighlightChanges) {
+    // Both viewers' tooltip and highlight: a pick only after the cursor or
+    // the picture moved; a change of target is reported once (the viewer
+    // shades it in); off the view, nothing described or highlighted.
+    const Genome& g = mini();
+    Navigator nav(g, focus_on(g, "chr7"), 0.5);
+    frame::PickResult hit;
+    hit.what = frame::PickResult::What::Element;
+    hit.level = LevelId::Locus;
+    hit.element = descendants(g, LevelId::Chromosome, 4, LevelId::Locus).begin + 2;
+    hit.chromosome = 4;
+    int picks = 0;
+    auto pick = [&] { ++picks; return hit; };
+    app::Hover h;
+    EXPECT_FALSE(h.update(g, nav, pick, nullptr, true));  // nothing moved: no pick
+    EXPECT_EQ(picks, 0);
+    h.moved();
+    EXPECT_TRUE(h.update(g, nav, pick, nullptr, true));
+    EXPECT_EQ(picks, 1);
+    ASSERT_TRUE(h.target());
+    EXPECT_TRUE(app::same_target(h.target(), nav.click_target(g, hit)));
+    EXPECT_EQ(h.description().title, app::describe(g, hit, nullptr, true).title);
+    EXPECT_FALSE(h.description().title.empty());
+    h.moved();
+    EXPECT_FALSE(h.update(g, nav, pick, nullptr, true));  // the same element: no new highlight
+    EXPECT_EQ(picks, 2);
+    hit.chromosome = 5;
+    hit.element = descendants(g, LevelId::Chromosome, 5, LevelId::Locus).begin;
+    h.moved();
+    EXPECT_TRUE(h.update(g, nav, pick, nullptr, true));
+    EXPECT_EQ(h.target()->element, nav.click_target(g, hit)->element);
+    EXPECT_TRUE(h.clear());  // off the view: the highlight goes
+    EXPECT_FALSE(h.target());
+    EXPECT_TRUE(h.description().title.empty());
+    EXPECT_FALSE(h.clear());  // and once gone, nothing changes
+    h.moved();
+    hit = {};
+    EXPECT_FALSE(h.update(g, nav, pick, nullptr, true));  // a miss: still nothing
+    EXPECT_FALSE(app::same_target(std::nullopt, app::ClickTarget{LevelId::Chromosome, 3, 3, -1}));
+    EXPECT_TRUE(app::same_target(std::nullopt, std::nullopt));
 }
 
 TEST(Input, PressAndReleaseIsAClickADragOrbitsOrPans) {
