@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/frame/culler.hpp"
+#include "core/model/parallel.hpp"
 
 namespace st::frame {
 namespace {
@@ -110,8 +111,10 @@ public:
         }
     }
 
-    // Cells wholly inside the disc take the occluder's back depth.
-    void occlude(const Seen& s) {
+    // Cells wholly inside the disc take the occluder's back depth; only the
+    // rows that start within [y0, y1) pixels (a thread's band: each cell of
+    // every level is one band's).
+    void occlude(const Seen& s, int y0 = 0, int y1 = std::numeric_limits<int>::max()) {
         int k = 0;
         while (k + 1 < kLevels && s.inner > kWriteCells * static_cast<float>(cell_ << k)) ++k;
         const auto cell = static_cast<float>(cell_ << k);
@@ -119,8 +122,9 @@ public:
         if (reach <= 0) return;
         const int i0 = std::max(0, static_cast<int>(std::ceil((s.cx - reach) / cell - 0.5f)));
         const int i1 = std::min(w_[k] - 1, static_cast<int>(std::floor((s.cx + reach) / cell - 0.5f)));
-        const int j0 = std::max(0, static_cast<int>(std::ceil((s.cy - reach) / cell - 0.5f)));
-        const int j1 = std::min(h_[k] - 1, static_cast<int>(std::floor((s.cy + reach) / cell - 0.5f)));
+        const int c = cell_ << k, band0 = (y0 + c - 1) / c, band1 = y1 / c + (y1 % c != 0 ? 1 : 0) - 1;
+        const int j0 = std::max({0, band0, static_cast<int>(std::ceil((s.cy - reach) / cell - 0.5f))});
+        const int j1 = std::min({h_[k] - 1, band1, static_cast<int>(std::floor((s.cy + reach) / cell - 0.5f))});
         const float reach2 = reach * reach;
         std::vector<float>& z = near_[k];
         for (int j = j0; j <= j1; ++j) {
@@ -212,49 +216,75 @@ OcclusionStats cull_occluded(const View& v, Layer& l, const OcclusionParams& p) 
     View gv = v;
     gv.width = v.width * fine, gv.height = v.height * fine;
     const Projector proj(gv, v);
-    std::vector<std::vector<Seen>> seen(draws.size());
-    double area = 0;
+    // Every sphere of the runs in one flat list (draw by draw, run by run),
+    // projected on the threads, each its own slice.
+    struct Item {
+        const SphereInstance* s;
+        bool occluder;
+        bool sprite_run;  // its run's bound fits a sprite: every sphere of it is one, at the edge too
+    };
+    std::vector<Item> items;
+    std::vector<size_t> first_of(draws.size() + 1, 0);  // draw k: items [first_of[k], first_of[k + 1])
     for (size_t k = 0; k < draws.size(); ++k) {
         const SphereDraw& d = *draws[k];
         // Partial coverage (a fading draw or its faded ends) is a screen door: not an occluder.
         const bool occluders = d.alpha >= 1 && d.fade.ends <= 0;
-        size_t n = 0;
-        for (const Range& r : d.runs) n += r.size();
-        seen[k].reserve(n);
-        for (const Range& r : d.runs)
-            for (uint32_t i = r.begin; i < r.end; ++i) {
-                seen[k].push_back(proj.see(d.block->items[i - d.block->range.begin], occluders));
-                area += static_cast<double>(seen[k].back().rect.area());
-            }
+        for (size_t run = 0; run < d.runs.size(); ++run) {
+            const bool sprites = run < d.run_largest_px.size() && d.run_largest_px[run] <= p.max_sphere_px;
+            for (uint32_t i = d.runs[run].begin; i < d.runs[run].end; ++i)
+                items.push_back({&d.block->items[i - d.block->range.begin], occluders, sprites});
+        }
+        first_of[k + 1] = items.size();
     }
+    const size_t threads = items.size() < p.parallel_min_spheres ? 1 : p.threads > 0 ? p.threads : worker_count(kCullThreads);
+    std::vector<Seen> seen(items.size());
+    std::vector<double> areas(threads, 0.0);
+    for_chunks(items.size(), threads, [&](size_t t, size_t a, size_t b) {
+        double area = 0;
+        for (size_t j = a; j < b; ++j) {
+            seen[j] = proj.see(*items[j].s, items[j].occluder);
+            area += static_cast<double>(seen[j].rect.area());
+        }
+        areas[t] = area;
+    });
+    double area = 0;
+    for (double x : areas) area += x;
     const double screen = (l.screen ? static_cast<double>(l.screen->area()) : static_cast<double>(v.width) * v.height) * fine * fine;
     if (screen <= 0 || area < p.min_overdraw * screen) return stats;
 
+    // Each thread writes the grid's rows of its band of the picture.
     Grid grid(gv.width, gv.height, p.cell_px);
-    for (const auto& s : seen)
-        for (const Seen& x : s) grid.occlude(x);
+    const int band = (gv.height + static_cast<int>(threads) - 1) / static_cast<int>(threads);
+    run_chunks(threads, [&](size_t t) {
+        const int y0 = static_cast<int>(t) * band, y1 = t + 1 == threads ? std::numeric_limits<int>::max() : y0 + band;
+        for (const Seen& x : seen) grid.occlude(x, y0, y1);
+    });
     grid.finish();
     // Sprite-sized spheres are tested; larger ones are kept (they are the
     // nearest, and few) and drawn as quads.
+    enum Verdict : uint8_t { kHidden, kKeep, kLarge };
+    std::vector<uint8_t> verdict(items.size());
+    for_chunks(items.size(), threads, [&](size_t, size_t a, size_t b) {
+        for (size_t j = a; j < b; ++j) {
+            const Seen& x = seen[j];
+            if (x.rect.empty() && !x.whole) verdict[j] = kHidden;  // off screen
+            else if (x.no_pixel) verdict[j] = kHidden;             // between pixel centres
+            else if (!items[j].sprite_run && !sprite_sized(x, gv, p.max_sphere_px * static_cast<float>(fine))) verdict[j] = kLarge;
+            else verdict[j] = grid.hidden(x) ? kHidden : kKeep;
+        }
+    });
     for (size_t k = 0; k < draws.size(); ++k) {
         SphereDraw& d = *draws[k];
-        size_t at = 0, hidden = 0;
+        size_t hidden = 0;
         std::vector<uint32_t> keep, large;
-        keep.reserve(seen[k].size());
-        for (size_t run = 0; run < d.runs.size(); ++run) {
-            // A run whose bound fits a sprite: every sphere of it is one, at the edge too.
-            const bool sprites = run < d.run_largest_px.size() && d.run_largest_px[run] <= p.max_sphere_px;
-            const Range& r = d.runs[run];
-            for (uint32_t i = r.begin; i < r.end; ++i, ++at) {
-                const Seen& x = seen[k][at];
-                if (x.rect.empty() && !x.whole) ++hidden;  // off screen
-                else if (x.no_pixel) ++hidden;             // between pixel centres
-                else if (!sprites && !sprite_sized(x, gv, p.max_sphere_px * static_cast<float>(fine))) large.push_back(i - d.block->range.begin);
-                else if (grid.hidden(x)) ++hidden;
-                else keep.push_back(i - d.block->range.begin);
-            }
+        keep.reserve(first_of[k + 1] - first_of[k]);
+        for (size_t j = first_of[k]; j < first_of[k + 1]; ++j) {
+            const auto index = static_cast<uint32_t>(items[j].s - d.block->items.data());
+            if (verdict[j] == kHidden) ++hidden;
+            else if (verdict[j] == kLarge) large.push_back(index);
+            else keep.push_back(index);
         }
-        stats.tested += at;
+        stats.tested += first_of[k + 1] - first_of[k];
         stats.hidden += hidden;
         if (hidden > 0) d.visible = std::move(keep), d.visible_large = std::move(large), d.occlusion_culled = true;
     }

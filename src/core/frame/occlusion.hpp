@@ -24,7 +24,13 @@ struct OcclusionParams {
     float max_sphere_px = 128;     // runs whose spheres may be larger on screen are drawn whole (quads); they still occlude
     double min_overdraw = 3;       // silhouettes' area over the layer's screen area under which culling does not pay
     int min_grid_width_px = 1280;  // a narrower frame is tested on a grid a whole multiple as fine (its pixels' sizes)
+    // Threads: fewer spheres are culled on this one (starting a thread would
+    // cost more than it saves); more on `threads` (0: the machine's cores,
+    // at most kCullThreads). The result does not depend on them.
+    size_t parallel_min_spheres = 20000;
+    size_t threads = 0;
 };
+inline constexpr size_t kCullThreads = 4;  // chosen, not tuned: this VM has 2 (level 3 motion frames: 25 -> 16 ms)
 
 struct OcclusionStats {
     size_t tested = 0, hidden = 0;

@@ -4,7 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <thread>
+
+#include "core/model/parallel.hpp"
 
 namespace st::query {
 namespace {
@@ -14,15 +15,6 @@ constexpr size_t kParallelMin = 1 << 20;  // fewer points are sorted on one thre
 constexpr size_t kMaxThreads = 8;
 constexpr double kMaxCellsPerPoint = 8;  // a given cell size is raised so that cells stay few
 constexpr double kMinCellCap = 32768;
-
-// f(0..chunks-1), each on its own thread (the first on this one).
-template <class F>
-void run_chunks(size_t chunks, F&& f) {
-    std::vector<std::thread> threads;
-    for (size_t t = 1; t < chunks; ++t) threads.emplace_back([&f, t] { f(t); });
-    f(0);
-    for (auto& th : threads) th.join();
-}
 
 int axis_cell(float v, float lo, double cell, int n) {
     const double c = std::floor((double{v} - lo) / cell);
@@ -57,7 +49,7 @@ SpatialIndex::SpatialIndex(std::span<const Vec3> points, double cell_nm) {
     // chunk scatters its own points. The cell is computed twice rather
     // than stored (a pass over 4 bytes a point costs more than the arithmetic).
     const size_t cells = static_cast<size_t>(nx_) * ny_ * nz_;
-    const size_t chunks = n_ < kParallelMin ? 1 : std::clamp<size_t>(std::thread::hardware_concurrency(), 1, kMaxThreads);
+    const size_t chunks = n_ < kParallelMin ? 1 : worker_count(kMaxThreads);
     const size_t per = (n_ + chunks - 1) / chunks;
     std::vector<std::vector<uint32_t>> count(chunks, std::vector<uint32_t>(cells, 0));
     auto id_of = [&](const Vec3& p) {

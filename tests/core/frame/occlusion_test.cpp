@@ -111,6 +111,36 @@ TEST(Occlusion, DenseCloudIsCulledAndEveryVisibleSphereKept) {
     expect_conservative(v, l);
 }
 
+TEST(Occlusion, ThreadsCullTheSameSpheresAsOne) {
+    // Two draws (the second fading: tested, never an occluder) over bands of
+    // threads that split the grid's rows unevenly (3 threads, 90 rows).
+    const auto v = view_of(160, 90, 40, {0, 0, 0}, {0, 0, -1});
+    auto make = [&] {
+        auto l = layer_of(cloud(3000, 50, 600, {0, 0, -2000}, 7, true));
+        auto second = layer_of(cloud(2000, 40, 500, {150, -100, -2100}, 8, false));
+        second.spheres[0].fade.ends = 1;
+        l.spheres.push_back(std::move(second.spheres[0]));
+        return l;
+    };
+    auto one = make(), three = make();
+    frame::OcclusionParams p;
+    p.threads = 1;
+    const auto s1 = frame::cull_occluded(v, one, p);
+    p.threads = 3;
+    p.parallel_min_spheres = 0;
+    const auto s3 = frame::cull_occluded(v, three, p);
+    EXPECT_GT(s1.hidden, 1000u);
+    EXPECT_EQ(s1.tested, 5000u);
+    EXPECT_EQ(s3.tested, s1.tested);
+    EXPECT_EQ(s3.hidden, s1.hidden);
+    for (size_t k = 0; k < 2; ++k) {
+        EXPECT_EQ(three.spheres[k].visible, one.spheres[k].visible) << "draw " << k;
+        EXPECT_EQ(three.spheres[k].visible_large, one.spheres[k].visible_large) << "draw " << k;
+        EXPECT_EQ(three.spheres[k].occlusion_culled, one.spheres[k].occlusion_culled) << "draw " << k;
+    }
+    EXPECT_TRUE(one.spheres[1].occlusion_culled) << "the fading draw is tested against the first";
+}
+
 TEST(Occlusion, OffAxisAndMixedRadiiStayConservative) {
     // Off the view axis near the frustum's corner, radii 0.5-1.5x, a wide field of view.
     const auto v = view_of(160, 90, 70, {0, 0, 0}, {0, 0, -1});
