@@ -181,6 +181,8 @@ void Viewer::frame_loop() {
     while (!glfwWindowShouldClose(win_) && !quit_) {
         if (!scripted_ && idle() && !loader_.busy()) glfwWaitEventsTimeout(0.25);
         else glfwPollEvents();
+        const auto iteration_start = Clock::now();
+        bool motion_frame = false;
         if (auto r = loader_.take()) {
             if (!r->genome) {
                 set_error(fmt::format("cannot open {}: {}", r->source.empty() ? "the genome" : r->source, r->error));
@@ -244,7 +246,10 @@ void Viewer::frame_loop() {
         if (genome_ && renderer_ && fb_w_ >= 16 && fb_h_ >= 16) {
             try {
                 const bool mv = moving();
-                if (mv && dirty_) render_view(!opt_.adapt);
+                if (mv && dirty_) {
+                    render_view(!opt_.adapt);
+                    motion_frame = opt_.adapt;
+                }
                 else if (!mv && (dirty_ || !frame_full_)) render_view(true);
                 update_hover();
             } catch (const std::exception& e) {
@@ -265,6 +270,11 @@ void Viewer::frame_loop() {
         ImGui::Render();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         glfwSwapBuffers(win_);
+        // What a motion frame costs is the whole turn of the loop: the frame,
+        // the picking under the cursor, the panels and the swap, on the
+        // thread that draws them all (about 10 ms besides the frame at
+        // 1280x720 on llvmpipe, docs/BENCHMARKS.md).
+        if (motion_frame) motion_.adapt(std::chrono::duration<double, std::milli>(Clock::now() - iteration_start).count());
     }
 }
 
@@ -297,7 +307,6 @@ void Viewer::render_view(bool full) {
     build_ms_ = std::chrono::duration<double, std::milli>(t1 - t0).count();
     frame_ms_ = std::chrono::duration<double, std::milli>(t2 - t0).count();
     frame_times_.push_back(frame_ms_);
-    if (!full) motion_.adapt(frame_ms_);  // the next motion frame's resolution (fragment work follows the pixels)
     if (frame_times_.size() > kFrameTimesKept) frame_times_.pop_front();
     spheres_ = stats.spheres;
     have_frame_ = true;

@@ -34,7 +34,9 @@ namespace st::viewer {
 using Clock = std::chrono::steady_clock;
 
 // While the camera moves frames follow app::MotionQuality (core/app/motion.hpp).
-inline constexpr double kMotionBudgetMs = 55;  // 15 frames per second with the panels and the swap
+// The budget of a whole turn of the frame loop: coarser above 1.2 times it
+// (60 ms, 16.7 frames per second), so that every level keeps 15 or more.
+inline constexpr double kMotionBudgetMs = 50;
 inline constexpr double kScriptIdleTimeout_s = 300;  // a wait-idle that never ends fails the script
 inline constexpr double kDefaultRadiusNm = 300;       // the neighbours tool's radius at start
 inline constexpr double kMaxRadiusNm = 3000;          // its slider's end

@@ -23,7 +23,7 @@ inline constexpr double kMotionNucleotideLodPx = 2;    // and those whose nucleo
 // The steps after the last divisor: both LOD sizes above times these (the
 // atoms level's motion frames are bound by their spheres' vertices, not
 // their pixels, at the smallest size).
-inline constexpr double kMotionLodScales[] = {1, 2, 4};
+inline constexpr double kMotionLodScales[] = {1, 2, 4, 8};
 inline constexpr double kMotionCoarserAbove = 1.2;     // of the budget: the next motion frame coarser
 inline constexpr double kMotionFinerBelow = 0.45;      // of the budget: the next motion frame finer
 

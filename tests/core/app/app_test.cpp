@@ -247,15 +247,21 @@ TEST(Navigator, PanMovesTheViewThenTheFocusFollowsAndTheViewStays) {
     EXPECT_LT(dist(d.target, fp), 0.05 * dist(a.target, fp) + 1);
 }
 
+// A pick of locus k of chromosome copy c, as a viewer's pick returns it.
+frame::PickResult locus_hit(const Genome& g, uint32_t c, uint32_t k) {
+    frame::PickResult hit;
+    hit.what = frame::PickResult::What::Element;
+    hit.level = LevelId::Locus;
+    hit.element = descendants(g, LevelId::Chromosome, c, LevelId::Locus).begin + k;
+    hit.chromosome = c;
+    return hit;
+}
+
 TEST(Navigator, ClickFocusesTheElementOfTheLevelAndTheCameraFliesThere) {
     const Genome& g = mini();
     const scale::ScaleParams p;
     Navigator nav(g, focus_on(g, "chr7"), 1.0);
-    frame::PickResult hit;
-    hit.what = frame::PickResult::What::Element;
-    hit.level = LevelId::Locus;
-    hit.element = descendants(g, LevelId::Chromosome, 4, LevelId::Locus).begin + 2;
-    hit.chromosome = 4;
+    frame::PickResult hit = locus_hit(g, 4, 2);
     const auto t = nav.click_target(g, hit);
     ASSERT_TRUE(t);
     EXPECT_EQ(t->level, LevelId::Chromosome);  // at the chromosome level: the copy
@@ -352,11 +358,7 @@ TEST(Hover, PicksAgainOnlyAfterAMoveAndSaysWhenTheHighlightChanges) {
     // shades it in); off the view, nothing described or highlighted.
     const Genome& g = mini();
     Navigator nav(g, focus_on(g, "chr7"), 0.5);
-    frame::PickResult hit;
-    hit.what = frame::PickResult::What::Element;
-    hit.level = LevelId::Locus;
-    hit.element = descendants(g, LevelId::Chromosome, 4, LevelId::Locus).begin + 2;
-    hit.chromosome = 4;
+    frame::PickResult hit = locus_hit(g, 4, 2);
     int picks = 0;
     auto pick = [&] { ++picks; return hit; };
     app::Hover h;
@@ -372,8 +374,7 @@ TEST(Hover, PicksAgainOnlyAfterAMoveAndSaysWhenTheHighlightChanges) {
     h.moved();
     EXPECT_FALSE(h.update(g, nav, pick, nullptr, true));  // the same element: no new highlight
     EXPECT_EQ(picks, 2);
-    hit.chromosome = 5;
-    hit.element = descendants(g, LevelId::Chromosome, 5, LevelId::Locus).begin;
+    hit = locus_hit(g, 5, 0);
     h.moved();
     EXPECT_TRUE(h.update(g, nav, pick, nullptr, true));
     EXPECT_EQ(h.target()->element, nav.click_target(g, hit)->element);
