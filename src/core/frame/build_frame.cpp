@@ -190,6 +190,13 @@ StrandData make_strand(const Genome& g, Range r, const molecule::NucleosomeTempl
         s.links.items.push_back({l.pos.x, l.pos.y, l.pos.z, l.radius, l.nucleosome,
                                  colour(l.nucleosome) | (uint32_t{l.base} << kColourBaseShift)});
     s.links.range = {0, static_cast<uint32_t>(s.links.items.size())};
+    // The coarse block keeps the radius: the spheres are 0.34 nm apart and
+    // 1 nm in radius, so every third still overlaps its neighbours.
+    s.coarse_links.key = cache_key({key, 0x434c4e4bull});  // "CLNK"
+    s.coarse_links.level = LevelId::Nucleosome;
+    const auto n = static_cast<uint32_t>(s.links.items.size());
+    for (uint32_t i = 0; i < n; i += kCoarseStride) s.coarse_links.items.push_back(s.links.items[std::min(n - 1, i + 1)]);
+    s.coarse_links.range = {0, static_cast<uint32_t>(s.coarse_links.items.size())};
     return s;
 }
 
@@ -306,9 +313,12 @@ plan::Camera onto_nucleotide(const Genome& g, const plan::RenderPlan& plan, cons
 // The runs of linker spheres in view, each with a bound on its spheres'
 // size on screen (so that the renderer draws them as point sprites, one
 // vertex each, where they fit one), and the screen rectangle extended.
-std::vector<Range> linker_runs(const InstanceBlock& links, const Frustum& fr, std::vector<float>& largest_px, PixelRect& screen) {
+// With `take`: only sphere k with take[k / group] set.
+std::vector<Range> linker_runs(const InstanceBlock& links, const Frustum& fr, std::vector<float>& largest_px, PixelRect& screen,
+                               const std::vector<uint8_t>* take = nullptr, uint32_t group = 1) {
     std::vector<Range> runs;
     for (uint32_t k = 0; k < links.items.size(); ++k) {
+        if (take && !(*take)[k / group]) continue;
         const SphereInstance& s = links.items[k];
         if (!fr.intersects({s.x, s.y, s.z}, s.r)) continue;
         fr.extend(screen, {s.x, s.y, s.z}, s.r);
@@ -462,25 +472,45 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
     if (proto.atoms) add_stand_in(false, atoms_end, coarse_from);
     add_stand_in(true, coarse_from, seen.size());
     if (pl.links && !strand->links.items.empty()) {
+        // Linker DNA under --nucleotide-lod pixels: every kCoarseStride-th
+        // sphere (coarse_links), a draw of its own with ids after the
+        // stand-ins'; the groups of three at or over it as they are.
+        const InstanceBlock& coarse = strand->coarse_links;
+        std::vector<uint8_t> near, far;
+        const bool split = coarse_ok && p.nucleotide_lod_px > 0 && !coarse.items.empty();
+        if (split) {
+            near.resize(coarse.items.size());
+            far.resize(coarse.items.size());
+            for (size_t k = 0; k < coarse.items.size(); ++k) {
+                const SphereInstance& c = coarse.items[k];
+                far[k] = fr.axis_px({c.x, c.y, c.z}, c.r) < p.nucleotide_lod_px ? 1 : 0;
+                near[k] = far[k] ? 0 : 1;
+            }
+        }
         // Linker DNA: spheres after the template's ids, masked by the nucleosome they leave.
-        SphereDraw s;
-        s.block = std::shared_ptr<const InstanceBlock>(strand, &strand->links);
-        s.runs = linker_runs(strand->links, fr, s.run_largest_px, screen);
-        s.id_base = links_first;
-        s.mask = MaskId::Parent;
-        s.alpha = pl.links_opacity;
-        s.by_base = true;
-        s.fade = {r, static_cast<float>(pl.fade_ends)};  // with the strand's ends
-        s.fade_by_parent = true;
-        PickEntry le;
-        le.kind = PickEntry::Kind::Linker;
-        le.first_id = links_first;
-        le.count = strand->links.range.size();
-        le.level = LevelId::Nucleosome;
-        le.strand = strand;
-        le.tables = tables;
-        picks.push_back(le);
-        l.spheres.push_back(std::move(s));
+        auto add_links = [&](const InstanceBlock& block, bool is_coarse, uint32_t first_id, const std::vector<uint8_t>* take, uint32_t group) {
+            SphereDraw s;
+            s.block = std::shared_ptr<const InstanceBlock>(strand, &block);
+            s.runs = linker_runs(block, fr, s.run_largest_px, screen, take, group);
+            s.id_base = first_id;
+            s.mask = MaskId::Parent;
+            s.alpha = pl.links_opacity;
+            s.by_base = true;
+            s.fade = {r, static_cast<float>(pl.fade_ends)};  // with the strand's ends
+            s.fade_by_parent = true;
+            PickEntry le;
+            le.kind = PickEntry::Kind::Linker;
+            le.first_id = first_id;
+            le.count = block.range.size();
+            le.level = LevelId::Nucleosome;
+            le.coarse = is_coarse;
+            le.strand = strand;
+            le.tables = tables;
+            picks.push_back(le);
+            l.spheres.push_back(std::move(s));
+        };
+        add_links(strand->links, false, links_first, split ? &near : nullptr, kCoarseStride);
+        if (split) add_links(coarse, true, next_id, &far, 1);
     }
     l.screen = screen;
 }

@@ -93,7 +93,7 @@ struct TemplateItem {
     float base;          // the template's own base code (A0 C1 G2 T3 N4, protein 5)
     float atomic_number; // 0 for nucleotides
 };
-inline constexpr uint32_t kCoarseStride = 3;  // template nucleotides per sphere of the coarse table
+inline constexpr uint32_t kCoarseStride = 3;  // template nucleotides (linker spheres) per sphere of the coarse table (block)
 
 struct TemplateTables {
     uint64_t key = 0;
@@ -132,8 +132,11 @@ struct StrandData {
     std::vector<std::array<float, 9>> rotations;  // per nucleosome, row-major
     std::vector<uint8_t> bases;  // base code per (nucleosome, template nucleotide)
     InstanceBlock links;         // linker DNA spheres; parent = the nucleosome it leaves
+    // Every kCoarseStride-th of them (sphere k: links' k * kCoarseStride + 1,
+    // the middle of its group), for linker DNA under --nucleotide-lod pixels.
+    InstanceBlock coarse_links;
     size_t bytes() const {
-        return rotations.size() * sizeof(rotations[0]) + bases.size() + links.bytes() + sizeof(*this);
+        return rotations.size() * sizeof(rotations[0]) + bases.size() + links.bytes() + coarse_links.bytes() + sizeof(*this);
     }
 };
 
@@ -290,7 +293,7 @@ struct PickEntry {
     Range nucleosomes;           // TemplateItem: id = (nucleosome - begin) * items + item
     uint32_t items = 0;
     bool atoms = false;
-    bool coarse = false;  // items index the coarse nucleotide table
+    bool coarse = false;  // items index the coarse nucleotide table (Linker: strand->coarse_links)
     std::shared_ptr<const TemplateTables> tables;
     std::shared_ptr<const StrandData> strand;  // Linker: id - first_id indexes strand->links
 };

@@ -33,9 +33,10 @@ PickResult resolve_entry(const Genome& g, const PickEntry& e, uint32_t id, int l
         case PickEntry::Kind::Linker: {
             r.what = PickResult::What::Linker;
             r.level = LevelId::Nucleosome;
-            r.element = e.strand->links.items[local].parent;
+            const SphereInstance& s = (e.coarse ? e.strand->coarse_links : e.strand->links).items[local];
+            r.element = s.parent;
             r.bp = genomic_range(g, r.level, r.element).end;
-            r.base = base_letter((e.strand->links.items[local].colour >> kColourBaseShift) & 0xFFu);
+            r.base = base_letter((s.colour >> kColourBaseShift) & 0xFFu);
             break;
         }
         case PickEntry::Kind::TemplateItem: {

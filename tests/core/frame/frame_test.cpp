@@ -650,6 +650,84 @@ TEST(Frame, LinkerSpheresInViewAsRunsWithTheirSizeOnScreen) {
     EXPECT_LT(drawn, links->block->items.size()) << "some linkers of the strand are out of view";
 }
 
+TEST(Frame, FarLinkerDnaUnderTheNucleotideLodUsesEveryThirdSphere) {
+    // Linker DNA under --nucleotide-lod pixels (the viewers' motion frames):
+    // a draw of every kCoarseStride-th sphere (their radius kept: 0.34 nm
+    // apart, 1 nm in radius, they still overlap), its ids after the
+    // stand-ins', picked as the linker sphere it is; each group of three at
+    // or over the size stays whole in the full draw.
+    Journey j;
+    const Genome& g = mini();
+    auto linker_draws = [](const frame::Frame& f) {
+        std::vector<const frame::SphereDraw*> out;
+        for (const auto& d : f.layers.back().spheres)
+            if (d.fade_by_parent) out.push_back(&d);
+        return out;
+    };
+    auto drawn = [](const frame::SphereDraw& d) {
+        std::vector<uint32_t> ids;
+        for (const Range& r : d.runs)
+            for (uint32_t i = r.begin; i < r.end; ++i) ids.push_back(i);
+        return ids;
+    };
+    const frame::Frame full = j.at(4.0, {213, 120});
+    ASSERT_EQ(linker_draws(full).size(), 1u);
+    const size_t full_count = drawn(*linker_draws(full)[0]).size();
+    // The LOD: the median size of the linker spheres in view, so that some are over it and some under.
+    const frame::Frustum fr(full.view);
+    std::vector<double> sizes;
+    for (uint32_t i : drawn(*linker_draws(full)[0])) {
+        const auto& s = linker_draws(full)[0]->block->items[i];
+        sizes.push_back(fr.axis_px({s.x, s.y, s.z}, s.r));
+    }
+    ASSERT_FALSE(sizes.empty());
+    std::nth_element(sizes.begin(), sizes.begin() + static_cast<long>(sizes.size() / 2), sizes.end());
+    const double lod = sizes[sizes.size() / 2];
+    j.p.nucleotide_lod_px = lod;
+    const frame::Frame f = j.at(4.0, {213, 120});
+    const auto draws = linker_draws(f);
+    ASSERT_EQ(draws.size(), 2u);
+    const frame::SphereDraw &near = *draws[0], &coarse = *draws[1];
+    const frame::StrandData& strand = *f.layers.back().templates.at(0).strand;
+    ASSERT_EQ(coarse.block.get(), &strand.coarse_links);
+    ASSERT_EQ(near.block.get(), &strand.links);
+    const auto n = static_cast<uint32_t>(strand.links.items.size());
+    ASSERT_EQ(strand.coarse_links.items.size(), (n + 2) / 3);
+    for (uint32_t k = 0; k < strand.coarse_links.items.size(); ++k) {
+        const auto &c = strand.coarse_links.items[k], &s = strand.links.items[std::min(n - 1, 3 * k + 1)];
+        ASSERT_EQ(c.x, s.x);
+        ASSERT_EQ(c.r, s.r);
+        ASSERT_EQ(c.parent, s.parent);
+    }
+    const auto far_ids = drawn(coarse), near_ids = drawn(near);
+    ASSERT_FALSE(far_ids.empty());
+    ASSERT_FALSE(near_ids.empty()) << "the nearest linker DNA stays whole";
+    std::vector<uint8_t> group_far(strand.coarse_links.items.size());
+    for (uint32_t k : far_ids) {
+        const auto& c = strand.coarse_links.items[k];
+        EXPECT_LT(fr.axis_px({c.x, c.y, c.z}, c.r), lod);
+        group_far[k] = 1;
+    }
+    for (uint32_t i : near_ids) EXPECT_FALSE(group_far[i / 3]) << "a sphere drawn twice, whole and coarse: " << i;
+    EXPECT_LT(far_ids.size() + near_ids.size(), full_count * 4 / 5) << "fewer spheres";
+    // The ids: after the coarse nucleosomes', each picked as its own sphere.
+    uint32_t last_template_id = 0;
+    for (const auto& t : f.layers.back().templates) last_template_id = std::max(last_template_id, t.id_base + t.fade.scope.size() * t.items);
+    EXPECT_GE(coarse.id_base, last_template_id);
+    EXPECT_GE(coarse.id_base, near.id_base + n);
+    const uint32_t k = far_ids[far_ids.size() / 2];
+    const auto& c = strand.coarse_links.items[k];
+    const PickResult r = frame::resolve_pick(g, f, ids_for(f, f.layers.size() - 1, coarse.id_base + k, c.parent));
+    EXPECT_EQ(r.what, PickResult::What::Linker);
+    EXPECT_EQ(r.element, c.parent);
+    const char letters[] = "ACGTN";
+    EXPECT_EQ(r.base, letters[std::min(4u, (c.colour >> frame::kColourBaseShift) & 0xFFu)]);
+    const PickResult whole = frame::resolve_pick(g, f, ids_for(f, f.layers.size() - 1, near.id_base + near_ids[0],
+                                                                strand.links.items[near_ids[0]].parent));
+    EXPECT_EQ(whole.what, PickResult::What::Linker);
+    EXPECT_EQ(whole.element, strand.links.items[near_ids[0]].parent);
+}
+
 TEST(Frame, TemplateInstancesLargestOnScreenFirst) {
     // The renderer draws point sprites for spheres under its point-size limit
     // and quads for the rest, from a prefix of the instances: the frame lists
