@@ -20,17 +20,24 @@ struct Seen {
     bool no_pixel = false;  // its silhouette's box holds no pixel centre: it draws nothing
 };
 
-// Whether no pixel centre lies inside a sphere's silhouette box along one
-// view axis: a (nm, off the axis), depth d, radius r, s the projection's
-// scale, n pixels. The test of impostor.glsl's point_sprite, in double and
-// with a margin, so that what it drops the GPU would not draw either.
-bool misses_pixel_centres(double a, double d, double r, double s, int n) {
-    constexpr double kMarginPx = 0.01;
+// The silhouette's box along one view axis, in units of the projection:
+// a (nm, off the axis), depth d, radius r, s the projection's scale
+// (1 / tan of the half angle); false where the box reaches the eye's plane
+// (the tangents of Frustum::extend_view and impostor.glsl's point_sprite).
+bool axis_extent(double a, double d, double r, double s, double& lo, double& hi) {
     const double t2 = a * a + d * d - r * r;
     if (t2 <= 0) return false;
     const double t = std::sqrt(t2), den0 = d * t + r * a, den1 = d * t - r * a;
     if (den0 <= 0 || den1 <= 0) return false;
-    const double lo = (a * t - r * d) / den0 * s, hi = (a * t + r * d) / den1 * s;
+    lo = (a * t - r * d) / den0 * s, hi = (a * t + r * d) / den1 * s;
+    return true;
+}
+
+// Whether no pixel centre of n lies inside [lo, hi] (the projection's
+// units): point_sprite's test, in double and with a margin, so that what
+// it drops the GPU would not draw either.
+bool misses_pixel_centres(double lo, double hi, int n) {
+    constexpr double kMarginPx = 0.01;
     const double lo_px = (lo * 0.5 + 0.5) * n - 0.5, hi_px = (hi * 0.5 + 0.5) * n - 0.5;
     return std::floor(hi_px + kMarginPx) < std::ceil(lo_px - kMarginPx);
 }
@@ -40,7 +47,7 @@ public:
     // grid: the view the grid is laid out in; drawn: the frame's (the same
     // camera, perhaps fewer pixels), whose pixel centres no_pixel is about.
     Projector(const View& grid, const View& drawn)
-        : v_(grid), drawn_w_(drawn.width), drawn_h_(drawn.height), frustum_(grid),
+        : v_(grid), drawn_w_(drawn.width), drawn_h_(drawn.height), sx_(1 / grid.tan_half_x), sy_(1 / grid.tan_half_y),
           f_(grid.tan_half_y > 0 ? 0.5 * grid.height / grid.tan_half_y : 0) {
         const View& v = grid;
         for (int i = 0; i < 3; ++i)
@@ -59,9 +66,16 @@ public:
             out.whole = true;  // cut by the section or around the eye
             return out;
         }
-        frustum_.extend_view(out.rect, x, y, d, r);
-        out.no_pixel = misses_pixel_centres(x, d, r, 1 / v_.tan_half_x, drawn_w_) ||
-                       misses_pixel_centres(y, d, r, 1 / v_.tan_half_y, drawn_h_);
+        // The box once per axis: the grid's pixels it touches, and whether it
+        // holds a pixel centre of the drawn frame.
+        double lo[2], hi[2];
+        const bool box = axis_extent(x, d, r, sx_, lo[0], hi[0]) && axis_extent(y, d, r, sy_, lo[1], hi[1]);
+        if (!box) {
+            out.rect = {0, 0, v_.width, v_.height};
+        } else {
+            out.rect = pixel_box(lo, hi);
+            out.no_pixel = misses_pixel_centres(lo[0], hi[0], drawn_w_) || misses_pixel_centres(lo[1], hi[1], drawn_h_);
+        }
         out.cx = static_cast<float>((x / (d * v_.tan_half_x) * 0.5 + 0.5) * v_.width);
         out.cy = static_cast<float>((0.5 - y / (d * v_.tan_half_y) * 0.5) * v_.height);
         // A full-size sphere (beyond the near fade) occludes: the cone of
@@ -86,9 +100,23 @@ public:
     }
 
 private:
+    // The grid's pixels a box (projection units) touches, with
+    // Frustum::kScreenMarginPx around it; empty when off screen.
+    PixelRect pixel_box(const double lo[2], const double hi[2]) const {
+        auto px = [](double ndc, int size) { return (ndc * 0.5 + 0.5) * size; };
+        constexpr double m = Frustum::kScreenMarginPx;
+        const int w = v_.width, h = v_.height;
+        PixelRect s;
+        s.x0 = static_cast<int>(std::max(0.0, std::floor(px(lo[0], w) - m)));
+        s.x1 = static_cast<int>(std::min<double>(w, std::ceil(px(hi[0], w) + m)));
+        s.y0 = static_cast<int>(std::max(0.0, std::floor(h - px(hi[1], h) - m)));
+        s.y1 = static_cast<int>(std::min<double>(h, std::ceil(h - px(lo[1], h) + m)));
+        return s.empty() ? PixelRect{} : s;
+    }
+
     const View& v_;
     int drawn_w_, drawn_h_;
-    Frustum frustum_;
+    double sx_, sy_;  // the projection's scale per axis: 1 / tan of the half angle
     double f_;  // pixels per unit of tan off the view axis
     double rot_[9];
 };
@@ -224,6 +252,7 @@ OcclusionStats cull_occluded(const View& v, Layer& l, const OcclusionParams& p) 
         bool sprite_run;  // its run's bound fits a sprite: every sphere of it is one, at the edge too
     };
     std::vector<Item> items;
+    items.reserve(count);
     std::vector<size_t> first_of(draws.size() + 1, 0);  // draw k: items [first_of[k], first_of[k + 1])
     for (size_t k = 0; k < draws.size(); ++k) {
         const SphereDraw& d = *draws[k];
