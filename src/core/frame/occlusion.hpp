@@ -23,7 +23,7 @@ struct OcclusionParams {
     size_t max_spheres = 4000000;  // a layer with more is drawn whole (a bound on the frame layer's time, about 140 ns a sphere)
     float max_sphere_px = 128;     // runs whose spheres may be larger on screen are drawn whole (quads); they still occlude
     double min_overdraw = 3;       // silhouettes' area over the layer's screen area under which culling does not pay
-    int min_grid_width_px = 1280;  // a narrower frame is tested on a grid a whole multiple as fine (its pixels' sizes)
+    int min_grid_width_px = 640;   // a narrower frame is tested on a grid a whole multiple as fine (its pixels' sizes); 1280 cost the level 3 motion frame 2.5 ms for 5% fewer spheres
     // Threads: fewer spheres are culled on this one (starting a thread would
     // cost more than it saves); more on `threads` (0: the machine's cores,
     // at most kCullThreads). The result does not depend on them.

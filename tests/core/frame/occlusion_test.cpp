@@ -180,8 +180,13 @@ TEST(Occlusion, SpheresOfAPixelAreCulledOnAFinerGridOfTheSameCamera) {
     frame::OcclusionParams own;
     own.min_grid_width_px = 0;
     EXPECT_LT(frame::cull_occluded(v, l, own).hidden, 1200u) << "its own grid: little hidden (only what falls between pixel centres)";
-    const auto stats = frame::cull_occluded(v, l);
-    EXPECT_GT(stats.hidden, 6000u);
+    // The default (a grid at least 640 px wide, 4x as fine here) hides a
+    // good share; a grid 8x as fine hides most.
+    EXPECT_GT(frame::cull_occluded(v, l).hidden, 3000u);
+    expect_conservative(v, l);
+    frame::OcclusionParams finer;
+    finer.min_grid_width_px = 1280;
+    EXPECT_GT(frame::cull_occluded(v, l, finer).hidden, 6000u);
     expect_conservative(v, l);
 }
 
