@@ -15,10 +15,19 @@
 
 namespace st::test {
 
+// A path in this test process's own temporary folder, which is removed
+// with everything in it when the process ends.
 inline std::string temp_path(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / ("st_test_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    return (dir / name).string();
+    struct Folder {
+        std::filesystem::path path = std::filesystem::temp_directory_path() / ("st_test_" + std::to_string(::getpid()));
+        ~Folder() {
+            std::error_code ec;
+            std::filesystem::remove_all(path, ec);
+        }
+    };
+    static const Folder folder;
+    std::filesystem::create_directories(folder.path);
+    return (folder.path / name).string();
 }
 
 // Same hierarchy, names, ranges; positions and radii within tol nm.
