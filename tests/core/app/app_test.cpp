@@ -696,6 +696,12 @@ TEST(MotionQuality, MotionFramesAreSmallerAndLighterAndFollowTheBudget) {
     EXPECT_GT(most, 1);
     EXPECT_EQ(m.params(p, false).atom_lod_px, app::kMotionAtomLodPx * most);
     EXPECT_EQ(m.params(p, false).nucleotide_lod_px, app::kMotionNucleotideLodPx * most);
+    // Even the coarsest motion frame's parameters lie in their declared ranges (the CLI's and the panel's).
+    const scale::ScaleParams coarsest = m.params(p, false);
+    for (const auto& spec : scale::param_specs()) {
+        EXPECT_GE(coarsest.*spec.field, spec.min) << spec.name;
+        EXPECT_LE(coarsest.*spec.field, spec.max) << spec.name;
+    }
     EXPECT_EQ(m.params(p, true).atom_lod_px, 0.5);  // full frames never
     // Well under it: back the same way, the LODs first.
     m.adapt(10);
