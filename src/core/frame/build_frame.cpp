@@ -313,12 +313,12 @@ plan::Camera onto_nucleotide(const Genome& g, const plan::RenderPlan& plan, cons
 // The runs of linker spheres in view, each with a bound on its spheres'
 // size on screen (so that the renderer draws them as point sprites, one
 // vertex each, where they fit one), and the screen rectangle extended.
-// With `take`: only sphere k with take[k / group] set.
+// With `far`: only sphere k whose far[k / group] is `want`.
 std::vector<Range> linker_runs(const InstanceBlock& links, const Frustum& fr, std::vector<float>& largest_px, PixelRect& screen,
-                               const std::vector<uint8_t>* take = nullptr, uint32_t group = 1) {
+                               const std::vector<uint8_t>* far = nullptr, uint32_t group = 1, uint8_t want = 0) {
     std::vector<Range> runs;
     for (uint32_t k = 0; k < links.items.size(); ++k) {
-        if (take && !(*take)[k / group]) continue;
+        if (far && (*far)[k / group] != want) continue;
         const SphereInstance& s = links.items[k];
         if (!fr.intersects({s.x, s.y, s.z}, s.r)) continue;
         fr.extend(screen, {s.x, s.y, s.z}, s.r);
@@ -476,22 +476,15 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
         // sphere (coarse_links), a draw of its own with ids after the
         // stand-ins'; the groups of three at or over it as they are.
         const InstanceBlock& coarse = strand->coarse_links;
-        std::vector<uint8_t> near, far;
+        std::vector<uint8_t> far;  // per group of three: under the size
         const bool split = coarse_ok && p.nucleotide_lod_px > 0 && !coarse.items.empty();
-        if (split) {
-            near.resize(coarse.items.size());
-            far.resize(coarse.items.size());
-            for (size_t k = 0; k < coarse.items.size(); ++k) {
-                const SphereInstance& c = coarse.items[k];
-                far[k] = fr.axis_px({c.x, c.y, c.z}, c.r) < p.nucleotide_lod_px ? 1 : 0;
-                near[k] = far[k] ? 0 : 1;
-            }
-        }
+        if (split)
+            for (const SphereInstance& c : coarse.items) far.push_back(fr.axis_px({c.x, c.y, c.z}, c.r) < p.nucleotide_lod_px ? 1 : 0);
         // Linker DNA: spheres after the template's ids, masked by the nucleosome they leave.
-        auto add_links = [&](const InstanceBlock& block, bool is_coarse, uint32_t first_id, const std::vector<uint8_t>* take, uint32_t group) {
+        auto add_links = [&](const InstanceBlock& block, bool is_coarse, uint32_t first_id) {
             SphereDraw s;
             s.block = std::shared_ptr<const InstanceBlock>(strand, &block);
-            s.runs = linker_runs(block, fr, s.run_largest_px, screen, take, group);
+            s.runs = linker_runs(block, fr, s.run_largest_px, screen, split ? &far : nullptr, is_coarse ? 1 : kCoarseStride, is_coarse ? 1 : 0);
             s.id_base = first_id;
             s.mask = MaskId::Parent;
             s.alpha = pl.links_opacity;
@@ -509,8 +502,8 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
             picks.push_back(le);
             l.spheres.push_back(std::move(s));
         };
-        add_links(strand->links, false, links_first, split ? &near : nullptr, kCoarseStride);
-        if (split) add_links(coarse, true, next_id, &far, 1);
+        add_links(strand->links, false, links_first);
+        if (split) add_links(coarse, true, next_id);
     }
     l.screen = screen;
 }

@@ -65,30 +65,33 @@ void Frustum::extend(PixelRect& out, Vec3 c, double rad) const {
                 -(rot_[6] * p[0] + rot_[7] * p[1] + rot_[8] * p[2]), rad);
 }
 
+bool silhouette_extent(double a, double d, double r, double tan_half, double& lo, double& hi) {
+    const double t2 = a * a + d * d - r * r;
+    const double t = t2 > 0 ? std::sqrt(t2) : 0;
+    const double den0 = d * t + r * a, den1 = d * t - r * a;
+    if (d <= 0 || t <= 0 || den0 <= 0 || den1 <= 0) return false;
+    lo = (a * t - r * d) / den0 / tan_half, hi = (a * t + r * d) / den1 / tan_half;
+    return true;
+}
+
+PixelRect Frustum::box_rect(const double lo[2], const double hi[2]) const {
+    auto px = [](double ndc, int size) { return (ndc * 0.5 + 0.5) * size; };
+    const double m = kScreenMarginPx;
+    PixelRect s;
+    s.x0 = static_cast<int>(std::max(0.0, std::floor(px(lo[0], width_) - m)));
+    s.x1 = static_cast<int>(std::min<double>(width_, std::ceil(px(hi[0], width_) + m)));
+    s.y0 = static_cast<int>(std::max(0.0, std::floor(height_ - px(hi[1], height_) - m)));
+    s.y1 = static_cast<int>(std::min<double>(height_, std::ceil(height_ - px(lo[1], height_) + m)));
+    return s;
+}
+
 void Frustum::extend_view(PixelRect& out, double x, double y, double d, double rad) const {
-    const double v[2] = {x, y};
-    const PixelRect all{0, 0, width_, height_};
     // Per axis, the tangents from the eye to the sphere in the plane of
     // that axis and the view axis (as shaders/impostor.glsl's point_sprite).
     double lo[2], hi[2];
-    bool whole = false;
-    for (int k = 0; k < 2 && !whole; ++k) {
-        const double a = v[k], t2 = a * a + d * d - rad * rad;
-        const double t = t2 > 0 ? std::sqrt(t2) : 0;
-        const double den0 = d * t + rad * a, den1 = d * t - rad * a;
-        if (d <= 0 || t <= 0 || den0 <= 0 || den1 <= 0) whole = true;
-        else lo[k] = (a * t - rad * d) / den0 / (k == 0 ? tan_x_ : tan_y_), hi[k] = (a * t + rad * d) / den1 / (k == 0 ? tan_x_ : tan_y_);
-    }
-    PixelRect s = all;
-    if (!whole) {
-        auto px = [](double ndc, int size) { return (ndc * 0.5 + 0.5) * size; };
-        const double m = kScreenMarginPx;
-        s.x0 = static_cast<int>(std::max(0.0, std::floor(px(lo[0], width_) - m)));
-        s.x1 = static_cast<int>(std::min<double>(width_, std::ceil(px(hi[0], width_) + m)));
-        s.y0 = static_cast<int>(std::max(0.0, std::floor(height_ - px(hi[1], height_) - m)));
-        s.y1 = static_cast<int>(std::min<double>(height_, std::ceil(height_ - px(lo[1], height_) + m)));
-        if (s.empty()) return;  // off screen
-    }
+    const bool box = silhouette_extent(x, d, rad, tan_x_, lo[0], hi[0]) && silhouette_extent(y, d, rad, tan_y_, lo[1], hi[1]);
+    const PixelRect s = box ? box_rect(lo, hi) : PixelRect{0, 0, width_, height_};
+    if (s.empty()) return;  // off screen
     if (out.empty()) {
         out = s;
         return;

@@ -32,6 +32,10 @@ public:
     // The same for a sphere already in view space: x, y across the view,
     // d its depth in front of the eye (nm).
     void extend_view(PixelRect& r, double x, double y, double d, double radius) const;
+    // The pixels a silhouette's box touches, with kScreenMarginPx around it
+    // and clamped to the viewport (empty: off screen); lo, hi per axis in
+    // the projection's units (silhouette_extent).
+    PixelRect box_rect(const double lo[2], const double hi[2]) const;
     static constexpr int kScreenMarginPx = 2;
     long long screen_area() const { return static_cast<long long>(width_) * height_; }
 
@@ -43,6 +47,11 @@ private:
     double px_per_tan_;  // pixels per unit of tan(angle) off the view axis
     int width_, height_;
 };
+
+// The silhouette's box along one view axis of a sphere a nm off the axis
+// at depth d, radius r, in units of the projection (tan off the axis over
+// tan_half, the half angle's); false where it reaches the eye's plane.
+bool silhouette_extent(double a, double d, double r, double tan_half, double& lo, double& hi);
 
 // Runs of elements of level l inside scope r whose parent's bounding sphere
 // (g.bounds of the coarser level; the chromosome level tests each element)

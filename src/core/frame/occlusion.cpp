@@ -20,19 +20,6 @@ struct Seen {
     bool no_pixel = false;  // its silhouette's box holds no pixel centre: it draws nothing
 };
 
-// The silhouette's box along one view axis, in units of the projection:
-// a (nm, off the axis), depth d, radius r, s the projection's scale
-// (1 / tan of the half angle); false where the box reaches the eye's plane
-// (the tangents of Frustum::extend_view and impostor.glsl's point_sprite).
-bool axis_extent(double a, double d, double r, double s, double& lo, double& hi) {
-    const double t2 = a * a + d * d - r * r;
-    if (t2 <= 0) return false;
-    const double t = std::sqrt(t2), den0 = d * t + r * a, den1 = d * t - r * a;
-    if (den0 <= 0 || den1 <= 0) return false;
-    lo = (a * t - r * d) / den0 * s, hi = (a * t + r * d) / den1 * s;
-    return true;
-}
-
 // Whether no pixel centre of n lies inside [lo, hi] (the projection's
 // units): point_sprite's test, in double and with a margin, so that what
 // it drops the GPU would not draw either.
@@ -47,7 +34,7 @@ public:
     // grid: the view the grid is laid out in; drawn: the frame's (the same
     // camera, perhaps fewer pixels), whose pixel centres no_pixel is about.
     Projector(const View& grid, const View& drawn)
-        : v_(grid), drawn_w_(drawn.width), drawn_h_(drawn.height), sx_(1 / grid.tan_half_x), sy_(1 / grid.tan_half_y),
+        : v_(grid), drawn_w_(drawn.width), drawn_h_(drawn.height), frustum_(grid),
           f_(grid.tan_half_y > 0 ? 0.5 * grid.height / grid.tan_half_y : 0) {
         const View& v = grid;
         for (int i = 0; i < 3; ++i)
@@ -69,11 +56,12 @@ public:
         // The box once per axis: the grid's pixels it touches, and whether it
         // holds a pixel centre of the drawn frame.
         double lo[2], hi[2];
-        const bool box = axis_extent(x, d, r, sx_, lo[0], hi[0]) && axis_extent(y, d, r, sy_, lo[1], hi[1]);
+        const bool box = silhouette_extent(x, d, r, v_.tan_half_x, lo[0], hi[0]) && silhouette_extent(y, d, r, v_.tan_half_y, lo[1], hi[1]);
         if (!box) {
             out.rect = {0, 0, v_.width, v_.height};
         } else {
-            out.rect = pixel_box(lo, hi);
+            const PixelRect rect = frustum_.box_rect(lo, hi);
+            out.rect = rect.empty() ? PixelRect{} : rect;
             out.no_pixel = misses_pixel_centres(lo[0], hi[0], drawn_w_) || misses_pixel_centres(lo[1], hi[1], drawn_h_);
         }
         out.cx = static_cast<float>((x / (d * v_.tan_half_x) * 0.5 + 0.5) * v_.width);
@@ -100,23 +88,9 @@ public:
     }
 
 private:
-    // The grid's pixels a box (projection units) touches, with
-    // Frustum::kScreenMarginPx around it; empty when off screen.
-    PixelRect pixel_box(const double lo[2], const double hi[2]) const {
-        auto px = [](double ndc, int size) { return (ndc * 0.5 + 0.5) * size; };
-        constexpr double m = Frustum::kScreenMarginPx;
-        const int w = v_.width, h = v_.height;
-        PixelRect s;
-        s.x0 = static_cast<int>(std::max(0.0, std::floor(px(lo[0], w) - m)));
-        s.x1 = static_cast<int>(std::min<double>(w, std::ceil(px(hi[0], w) + m)));
-        s.y0 = static_cast<int>(std::max(0.0, std::floor(h - px(hi[1], h) - m)));
-        s.y1 = static_cast<int>(std::min<double>(h, std::ceil(h - px(lo[1], h) + m)));
-        return s.empty() ? PixelRect{} : s;
-    }
-
     const View& v_;
     int drawn_w_, drawn_h_;
-    double sx_, sy_;  // the projection's scale per axis: 1 / tan of the half angle
+    Frustum frustum_;
     double f_;  // pixels per unit of tan off the view axis
     double rot_[9];
 };

@@ -32,7 +32,7 @@ const std::vector<ParamSpec>& param_specs() {
          &ScaleParams::near_fade, 0, 0.6},
         {"atom-lod", "atoms smaller than this on screen (pixels) are drawn as their nucleotides (0: always atoms)", &ScaleParams::atom_lod_px,
          0, 32},
-        {"nucleotide-lod", "nucleotides smaller than this on screen (pixels): their nucleosome drawn with one sphere for three (0: every nucleotide)",
+        {"nucleotide-lod", "nucleotides and linker DNA smaller than this on screen (pixels): drawn with one sphere for three (0: every nucleotide)",
          &ScaleParams::nucleotide_lod_px, 0, 32},
         {"fov", "vertical field of view, degrees", &ScaleParams::fov_deg, 5, 120},
         {"azimuth", "orbit around the focus about the vertical, degrees (0: the clear line of sight)", &ScaleParams::azimuth_deg, -360, 360},
