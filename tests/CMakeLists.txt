@@ -16,6 +16,7 @@ add_executable(st_tests
   core/molecule/template_test.cpp
   core/frame/frame_test.cpp
   core/frame/occlusion_test.cpp
+  core/frame/view_sets_test.cpp
   core/plot/colour_map_test.cpp
   core/plot/text_test.cpp
   core/plot/plot_test.cpp

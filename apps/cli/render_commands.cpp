@@ -16,6 +16,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/app/camera_path.hpp"
+#include "core/io/directory_store.hpp"
 #include "core/io/files.hpp"
 #include "core/frame/caption.hpp"
 #include "core/io/formats.hpp"
@@ -319,6 +320,7 @@ void add_frame(CLI::App& app, Action& action) {
             SceneAssets assets(v->template_file, v->fasta_file);
             assets.set_overlay(&extras->overlay);
             frame::FrameCache cache;
+            cache.set_store(io::cache_dir_store());
             const frame::Frame f = frame::build_frame(g, p, v->params, assets.get(), {w, h}, cache);
             if (*json) {
                 std::cout << frame::to_json(f, g) << "\n";

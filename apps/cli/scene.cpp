@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <spdlog/spdlog.h>
 
+#include "core/io/directory_store.hpp"
+
 
 namespace st::cli {
 namespace {
@@ -15,6 +17,7 @@ void prefer_llvmpipe_threads() { ::setenv("LP_NUM_THREADS", kLlvmpipeThreads, 0)
 
 Scene::Scene(const Genome& g, const std::string& template_file, const std::string& fasta_file, int w, int h)
     : genome_(g), assets_(template_file, fasta_file), context_((prefer_llvmpipe_threads(), render::GlApi::Desktop33)), renderer_(context_, {w, h}) {
+    cache_.set_store(io::cache_dir_store());  // the view sets, made once per machine
     profile_env_ = std::getenv("ST_RENDER_PROFILE") != nullptr;
     if (profile_env_) renderer_.set_profiling(true);
 }

@@ -36,6 +36,7 @@
 #include "scene.hpp"
 #include "viewer_impl.hpp"
 #include "core/frame/colours.hpp"
+#include "core/io/directory_store.hpp"
 
 namespace st::viewer {
 namespace {
@@ -191,6 +192,7 @@ void Viewer::frame_loop() {
                 const bool first = !genome_;
                 renderer_.reset();
                 cache_ = std::make_unique<frame::FrameCache>();
+                cache_->set_store(io::cache_dir_store());  // the view sets, made once per machine
                 indices_.reset(r->genome.get());  // waits for a build over the old genome
                 genome_ = std::move(r->genome);
                 genome_name_ = r->source;

@@ -157,6 +157,7 @@ add_library(st_frame STATIC
   frame/colours.cpp
   frame/culler.cpp
   frame/occlusion.cpp
+  frame/view_sets.cpp
   frame/frame_json.cpp
   frame/pick.cpp)
 target_include_directories(st_frame PUBLIC ${PROJECT_SOURCE_DIR}/src)
@@ -206,6 +207,7 @@ add_library(st_io_files STATIC
   io/file_writers.cpp
   io/template_file_reader.cpp
   io/cache.cpp
+  io/directory_store.cpp
   io/fasta.cpp
   io/png_reader.cpp
   io/png_writer.cpp

@@ -10,12 +10,12 @@ void GpuCache::release(Item& it) {
     bytes_ -= it.bytes;
 }
 
-GLuint GpuCache::buffer(uint64_t key, const std::function<size_t(GLuint)>& upload) {
+GLuint GpuCache::buffer(uint64_t key, const std::function<size_t(GLuint)>& upload, GLenum target) {
     auto it = items_.find(key);
     if (it == items_.end()) {
         Item item;
         glGenBuffers(1, &item.name);
-        glBindBuffer(GL_ARRAY_BUFFER, item.name);
+        glBindBuffer(target, item.name);
         item.bytes = upload(item.name);
         bytes_ += item.bytes;
         it = items_.emplace(key, item).first;

@@ -16,7 +16,9 @@ class GpuCache {
 public:
     ~GpuCache();
     // The buffer / texture under key, made by `make` (which returns the object and its bytes) when missing.
-    GLuint buffer(uint64_t key, const std::function<size_t(GLuint)>& upload);
+    // A buffer is bound to `target` for its upload (GL_ELEMENT_ARRAY_BUFFER:
+    // with the caller's vertex array bound; WebGL 2 keeps index buffers apart).
+    GLuint buffer(uint64_t key, const std::function<size_t(GLuint)>& upload, GLenum target = GL_ARRAY_BUFFER);
     GLuint texture(uint64_t key, const std::function<GLuint(size_t&)>& make);
     // Ends a frame: frees what was not used in the last kIdleFrames frames.
     void end_frame();

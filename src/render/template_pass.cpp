@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/frame/cache.hpp"
+#include "core/frame/view_sets.hpp"
 #include "render/depth_pyramid.hpp"
 #include "render/targets.hpp"
 
@@ -161,18 +162,62 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
         // path, were once faster; no longer at any level, docs/BENCHMARKS.md.)
         const bool sprites = point_limit_px_ > 0;
         const GLsizei all_big = sprites ? first_below(d.largest_px, point_limit_px_ - 1) : 0;
-        // A list of instances (uploaded, from the first): all as sprites, each
-        // sphere too large for one left out, and [0, big) as quads for those;
-        // or, without sprites, all as quads.
-        auto draw_list = [&](const frame::NucleosomeInstance* list, GLsizei count, GLsizei big, bool tested) {
+        // The view sets' items as an index buffer (gl_VertexID is the index:
+        // template.vert reads that item), uploaded once per set.
+        GLuint set_items = 0;
+        if (d.view_sets && sprites) {
+            const frame::ViewSets& vs = *d.view_sets;
+            glBindVertexArray(vao_);
+            set_items = gpu.buffer(vs.key, [&](GLuint) {
+                const auto bytes = static_cast<GLsizeiptr>(vs.items.size() * sizeof(uint16_t));
+                glBufferData(GL_ELEMENT_ARRAY_BUFFER, bytes, vs.items.data(), GL_STATIC_DRAW);
+                return static_cast<size_t>(bytes);
+            }, GL_ELEMENT_ARRAY_BUFFER);
+        }
+        // A list of instances (uploaded, from the first) and their view sets
+        // (null: none): all as sprites, each sphere too large for one left
+        // out, and [0, big) as quads for those; or, without sprites, all as
+        // quads. Instances with a view set are drawn as sprites from it, a
+        // draw per set (grouped here; the big ones keep every item).
+        std::vector<frame::NucleosomeInstance>& ordered = ordered_;
+        std::vector<std::pair<int32_t, GLsizei>>& by_set = by_set_;
+        auto draw_list = [&](const frame::NucleosomeInstance* list, const int32_t* sets, GLsizei count, GLsizei big, bool tested) {
+            GLsizei full = count;
+            by_set.clear();
+            if (sets && set_items) {
+                for (GLsizei i = 0; i < count; ++i) by_set.push_back({i < big ? -1 : sets[i], i});
+                std::stable_sort(by_set.begin(), by_set.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+                ordered.clear();
+                for (const auto& [set, i] : by_set) ordered.push_back(list[i]);
+                list = ordered.data();
+                full = static_cast<GLsizei>(std::find_if(by_set.begin(), by_set.end(), [](const auto& e) { return e.first >= 0; }) - by_set.begin());
+            }
             glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count * sizeof(frame::NucleosomeInstance)), list, GL_STREAM_DRAW);
             set_instance_attributes(0);
+            uint64_t spheres = uint64_t{d.items} * static_cast<uint64_t>(full);
             if (sprites) {
                 if (api_ == GlApi::Desktop33) glEnable(GL_PROGRAM_POINT_SIZE);  // always on in ES
                 use(true, point_limit_px_, tested);
-                glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(d.items), count);
-                ++draws;
+                if (full > 0) {
+                    glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(d.items), full);
+                    ++draws;
+                }
+                if (full < count) glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, set_items);
+                for (GLsizei first = full; first < count;) {
+                    const int32_t set = by_set[static_cast<size_t>(first)].first;
+                    GLsizei last = first;
+                    while (last < count && by_set[static_cast<size_t>(last)].first == set) ++last;
+                    const frame::ViewSets& vs = *d.view_sets;
+                    const auto set_size = static_cast<GLsizei>(vs.set_size(set));
+                    set_instance_attributes(static_cast<size_t>(first));
+                    glDrawElementsInstanced(GL_POINTS, set_size, GL_UNSIGNED_SHORT,
+                                            reinterpret_cast<const void*>(uintptr_t{vs.offsets[static_cast<size_t>(set)]} * sizeof(uint16_t)), last - first);
+                    ++draws;
+                    spheres += static_cast<uint64_t>(set_size) * static_cast<uint64_t>(last - first);
+                    first = last;
+                }
                 if (big > 0) {
+                    set_instance_attributes(0);
                     use(false, point_limit_px_, tested);
                     glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), big);
                     ++draws;
@@ -182,6 +227,7 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
                 glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), count);
                 ++draws;
             }
+            return spheres;
         };
         // The draw's occlusion phases: the first untested, each later one
         // tested against the depth pyramid of all drawn before it: whole
@@ -190,8 +236,7 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
         const auto count = static_cast<GLsizei>(d.visible.size());
         const bool phased = occlusion && !d.occlusion_phases.empty();
         if (!phased) {  // the frame's list as it is
-            if (count > 0) draw_list(d.visible.data(), count, all_big, false);
-            n += uint64_t{d.items} * d.visible.size();
+            if (count > 0) n += draw_list(d.visible.data(), d.view_set.empty() ? nullptr : d.view_set.data(), count, all_big, false);
             check_gl("template pass");
             continue;
         }
@@ -207,14 +252,15 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
                 bind_draw_state(occlusion->pyramid->texture());
             }
             list.clear();
+            list_sets_.clear();
             GLsizei big = 0;
             for (GLsizei i = from; i < to; ++i) {
                 if (tested && occlusion->pyramid->hides(v, frustum, d.visible[static_cast<size_t>(i)].pos, tt.radius)) continue;
                 list.push_back(d.visible[static_cast<size_t>(i)]);
+                if (!d.view_set.empty()) list_sets_.push_back(d.view_set[static_cast<size_t>(i)]);
                 if (i < all_big) ++big;
             }
-            if (!list.empty()) draw_list(list.data(), static_cast<GLsizei>(list.size()), big, tested);
-            n += uint64_t{d.items} * list.size();
+            if (!list.empty()) n += draw_list(list.data(), list_sets_.empty() ? nullptr : list_sets_.data(), static_cast<GLsizei>(list.size()), big, tested);
             from = to;
         }
         check_gl("template pass");

@@ -52,6 +52,9 @@ private:
     const Shading& shading(bool points, bool tested);
     GLuint vao_ = 0, instances_ = 0;
     std::vector<frame::NucleosomeInstance> list_;  // scratch: the instances of one phase
+    std::vector<int32_t> list_sets_;                 // and their view sets
+    std::vector<frame::NucleosomeInstance> ordered_;  // a list grouped by view set
+    std::vector<std::pair<int32_t, GLsizei>> by_set_;  // (view set, index in the list), grouped
     GLint max_texture_ = 0;
     float point_limit_px_ = 0;  // largest point sprite drawn (0: quads only)
     GlApi api_;

@@ -5,6 +5,7 @@
 // to $ST_GOLDEN_OUT (default: the build folder's golden-out/); approve with
 // scripts/approve-goldens.sh after looking at them.
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <gtest/gtest.h>
@@ -249,12 +250,17 @@ TEST(GlRender, AtomsLevelDrawsOnlyTheNucleosomesInView) {
     const auto& t = molecule::builtin_template();
     const auto stats = draw(plan::build_plan(human(), 7.0, 0, focus, p), p);
     const uint64_t per = t.dna_atoms.size() + t.protein_atoms.size();
+    uint64_t nucleosomes = 0;
+    for (const auto& l : gl().last.layers)
+        for (const auto& d : l.templates)
+            if (d.atoms) nucleosomes += d.visible.size();
     EXPECT_GT(stats.spheres, 0u);
-    EXPECT_EQ(stats.spheres % per, 0u);
+    // At most every atom of each (the far ones from their view sets: fewer).
+    EXPECT_LE(stats.spheres, nucleosomes * per);
     // No section: more than the 15 that the old slab left, fewer than the
     // strand's 500 (those outside the view are culled).
-    EXPECT_GT(stats.spheres / per, 15u);
-    EXPECT_LT(stats.spheres / per, 400u);
+    EXPECT_GT(nucleosomes, 15u);
+    EXPECT_LT(nucleosomes, 400u);
     EXPECT_EQ(stats.layers, 1);
 }
 
@@ -508,6 +514,48 @@ TEST(GlRender, OcclusionPhasesChangeNothingDrawnOrPicked) {
     }
     EXPECT_GT(phased, 0u) << "some template draw of the journey is drawn in phases at 320x180";
     EXPECT_LT(submitted_phased, submitted_whole);
+}
+
+TEST(GlRender, ViewSetsLeaveTheTemplateLevelsPictureAsItWas) {
+    // Far nucleosomes drawn from their view sets (frame::TemplateDraw::
+    // view_sets, only the spheres their own front does not hide) give the
+    // picture and picks of every item drawn, with fewer spheres submitted.
+    // Not pixel for pixel: the sets sample the directions, and a sphere
+    // that owns a sliver of a pixel between samples may be left out (at
+    // most 0.1% of the pixels may be off by more than 32 of 255 and as many
+    // ids may differ; 4-17 pixels and 9-38 ids of 57,600 when written).
+    scale::ScaleParams p;
+    const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
+    size_t with_sets = 0;
+    uint64_t submitted_whole = 0, submitted_sets = 0;
+    for (double s : {4.0, 5.5, 6.0, 6.55, 7.0}) {
+        SCOPED_TRACE(s);
+        const frame::Frame f = frame::build_frame(human(), plan::build_plan(human(), s, 0, focus, p), p, gl().assets, {kW, kH}, gl().cache);
+        frame::Frame whole = f;
+        for (auto& l : whole.layers)
+            for (auto& d : l.templates)
+                if (d.view_sets) ++with_sets, d.view_sets.reset(), d.view_set.clear();
+        const Drawn expected = draw_and_read(whole, 1);
+        const Drawn got = draw_and_read(f, 1);
+        // Pixels off by more than kOffBy in a channel (a changed front's
+        // pixel also shifts the ambient occlusion around it, by less).
+        constexpr int kOffBy = 32;
+        size_t pixels = 0, ids = 0;
+        for (size_t k = 0; k + 3 < got.image.rgba.size(); k += 4) {
+            int off = 0;
+            for (size_t c = 0; c < 4; ++c) off = std::max(off, std::abs(int{got.image.rgba[k + c]} - int{expected.image.rgba[k + c]}));
+            pixels += off > kOffBy ? 1 : 0;
+        }
+        for (size_t k = 0; k < got.ids.size(); ++k) ids += got.ids[k] == expected.ids[k] ? 0 : 1;
+        constexpr size_t kMostDiffering = kW * kH / 1000;
+        std::printf("view sets at %.2f: %zu pixels off by more than %d, %zu ids differ, of %d\n", s, pixels, kOffBy, ids, kW * kH);
+        EXPECT_LE(pixels, kMostDiffering) << "pixels differ";
+        EXPECT_LE(ids, kMostDiffering) << "picks differ";
+        submitted_whole += expected.spheres;
+        submitted_sets += got.spheres;
+    }
+    EXPECT_GT(with_sets, 0u) << "some template draw of the journey uses view sets at 320x180";
+    EXPECT_LT(static_cast<double>(submitted_sets), 0.8 * static_cast<double>(submitted_whole));
 }
 
 TEST(GlRender, ANewHighlightShadedIntoTheLastFrameIsTheFrameDrawnWithIt) {

@@ -15,6 +15,7 @@
 #include "core/frame/colours.hpp"
 #include "core/frame/culler.hpp"
 #include "core/frame/occlusion.hpp"
+#include "core/frame/view_sets.hpp"
 #include "core/molecule/template.hpp"
 
 namespace st::frame {
@@ -363,10 +364,59 @@ std::vector<uint32_t> occlusion_phases(const TemplateDraw& d, const Frustum& fr,
     return ends;
 }
 
+// Tags that make a view set's cache key from its table's (TemplateDraw::view_sets).
+constexpr uint64_t kViewSetTag[3] = {0x56534e55ull, 0x5653434full, 0x5653414dull};  // "VSNU", "VSCO", "VSAM"
+
+// The view sets of a template draw: each instance seen whole and opaque
+// (not in the end fade, no histones half faded, not near the eye) whose
+// every ray from the eye lies in one set's cone is drawn from that set.
+void assign_view_sets(TemplateDraw& d, const View& v, FrameCache& cache) {
+    if (d.visible.empty() || (d.histone_alpha > 0 && d.histone_alpha < 1)) return;
+    const TemplateTables& tt = *d.tables;
+    const uint64_t key = cache_key({tt.key, kViewSetTag[d.atoms ? 2 : d.coarse ? 1 : 0], d.items});
+    // Made once per machine where the cache has a store (0.6 s for the atoms on this project's VM), else once per run;
+    // stored under the hash of the spheres they are of.
+    auto sets = cache.get<ViewSets>(key, [&] {
+        const auto& table = tt.table(d.atoms, d.coarse);
+        const uint64_t content = view_sets_key(table, d.items);
+        const std::string name = fmt::format("viewsets-{:016x}.bin", content);
+        PersistentStore* store = cache.store();
+        if (store)
+            if (auto bytes = store->load(name))
+                if (auto stored = decode_view_sets(*bytes, content)) return std::move(*stored);
+        ViewSets made = make_view_sets(table, d.items, ViewSetParams{}, content);
+        if (store) store->save(name, encode(made));
+        return made;
+    });
+    if (sets->empty()) return;
+    d.view_set.assign(d.visible.size(), -1);
+    bool any = false;
+    const double clear_nm = std::max(v.near_nm, double{v.near_fade_nm[1]});  // nearer, spheres are cut or shrunk
+    for (size_t k = 0; k < d.visible.size(); ++k) {
+        const NucleosomeInstance& n = d.visible[k];
+        if (d.fade.ends > 0) {
+            const double from_start = static_cast<double>(n.nucleosome) - d.fade.scope.begin, to_end = static_cast<double>(d.fade.scope.end) - 1 - n.nucleosome;
+            if (std::min(from_start, to_end) < d.fade.ends) continue;
+        }
+        const double w[3] = {n.pos[0] - v.origin[0], n.pos[1] - v.origin[1], n.pos[2] - v.origin[2]};
+        const double dist = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+        if (dist - tt.radius <= clear_nm) continue;
+        // Into the template's frame: the transpose of the row-major template-to-world rotation.
+        Vec3 dir;
+        float* t = &dir.x;
+        for (int j = 0; j < 3; ++j)
+            t[j] = static_cast<float>((n.rot[j] * w[0] + n.rot[3 + j] * w[1] + n.rot[6 + j] * w[2]) / dist);
+        d.view_set[k] = sets->find(dir, std::asin(tt.radius / dist));
+        any = any || d.view_set[k] >= 0;
+    }
+    if (any) d.view_sets = sets;
+    else d.view_set.clear();
+}
+
 // A template layer; coarse_ok: its nucleotides may be drawn from the coarse
 // table (no layer's atoms are masked by them).
 void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::ScaleParams& p, const Colours& colours, const Assets& a,
-                        const Frustum& fr, uint64_t gk, FrameCache& cache, bool coarse_ok, Layer& l, std::vector<PickEntry>& picks) {
+                        const View& view, const Frustum& fr, uint64_t gk, FrameCache& cache, bool coarse_ok, Layer& l, std::vector<PickEntry>& picks) {
     if (pl.ranges.empty() || pl.ranges[0].size() == 0) return;
     const Range r = pl.ranges[0];
     const ElementColour colour = colours.of(LevelId::Nucleosome);
@@ -505,6 +555,7 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
         add_links(strand->links, false, links_first);
         if (split) add_links(coarse, true, next_id);
     }
+    for (TemplateDraw& t : l.templates) assign_view_sets(t, view, cache);
     l.screen = screen;
 }
 
@@ -623,7 +674,7 @@ Frame build_frame(const Genome& g, const plan::RenderPlan& plan, const scale::Sc
             if (auto b = colours.bins_of(l.level)) l.track_lo = b->lo, l.track_hi = b->hi;
         if (pl.mask_layer >= 0 && pl.mask_layer < static_cast<int>(i)) l.masked_by = index_of[static_cast<size_t>(pl.mask_layer)];
         std::vector<PickEntry> picks;
-        if (pl.needs_template) add_template_layer(g, pl, params, colours, assets, frustum, gk, cache, masks_no_atoms(plan, i), l, picks);
+        if (pl.needs_template) add_template_layer(g, pl, params, colours, assets, f.view, frustum, gk, cache, masks_no_atoms(plan, i), l, picks);
         else {
             add_sphere_layer(g, pl, colours, frustum, gk, cache, l, picks);
             cull_occluded(f.view, l);

@@ -8,6 +8,9 @@
 #include <cstdint>
 #include <list>
 #include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
 #include <unordered_map>
 
 #include "core/frame/frame.hpp"
@@ -15,6 +18,17 @@
 namespace st::frame {
 
 inline constexpr size_t kDefaultCacheBytes = size_t{512} << 20;  // 512 MiB
+
+// Bytes kept between runs, for entries that cost much to make and never
+// change for the same key (the template's view sets). The frame layer makes
+// no file calls: the CLI and the viewer give a store on their cache
+// directory (io/directory_store.hpp); a browser gives none.
+class PersistentStore {
+public:
+    virtual ~PersistentStore() = default;
+    virtual std::optional<std::string> load(const std::string& name) = 0;  // nullopt: none
+    virtual void save(const std::string& name, std::string_view bytes) = 0;  // a failure keeps nothing, silently
+};
 
 class FrameCache {
 public:
@@ -37,6 +51,8 @@ public:
     }
 
     void clear();
+    void set_store(std::shared_ptr<PersistentStore> s) { store_ = std::move(s); }
+    PersistentStore* store() const { return store_.get(); }
     size_t bytes() const { return bytes_; }
     size_t max_bytes() const { return max_bytes_; }
     size_t entries() const { return lru_.size(); }
@@ -53,6 +69,7 @@ private:
     void insert(uint64_t key, std::shared_ptr<const void> value, size_t bytes);
 
     size_t max_bytes_;
+    std::shared_ptr<PersistentStore> store_;
     size_t bytes_ = 0;
     uint64_t hits_ = 0, misses_ = 0;
     std::list<Entry> lru_;  // most recent first

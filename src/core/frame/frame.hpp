@@ -175,6 +175,8 @@ struct SphereDraw {
 // Every template sphere (nucleotides or atoms) at each visible nucleosome.
 inline constexpr int kDnaMeanColour = 6;  // Theme::elements index of the nucleotides' averaged atom colour
 
+struct ViewSets;  // view_sets.hpp
+
 struct TemplateDraw {
     std::shared_ptr<const TemplateTables> tables;
     std::shared_ptr<const StrandData> strand;
@@ -197,6 +199,12 @@ struct TemplateDraw {
     // cover is left out. The pixels drawn are the same: such a sphere would
     // fail every depth test.
     std::vector<uint32_t> occlusion_phases;
+    // Per-direction visible sets (view_sets.hpp): view_set[k] is the set
+    // of view_sets that visible[k] is drawn from, -1 every item; both empty
+    // when no instance uses one. The ids and the picture are the same: the
+    // items left out would be hidden behind the instance's own.
+    std::shared_ptr<const ViewSets> view_sets;
+    std::vector<int32_t> view_set;
 };
 
 // The smallest template draw drawn in occlusion phases (spheres): each phase

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/frame/overlay.hpp"
+#include "core/frame/view_sets.hpp"
 
 namespace st::frame {
 namespace {
@@ -42,11 +43,17 @@ json sphere_draw(const SphereDraw& d) {
 json template_draw(const TemplateDraw& d) {
     json nucs = json::array();
     for (const auto& v : d.visible) nucs.push_back(v.nucleosome);
+    // The spheres the view sets leave (every item of an instance without one).
+    uint64_t drawn = 0;
+    for (size_t k = 0; k < d.visible.size(); ++k)
+        drawn += d.view_set.empty() || d.view_set[k] < 0 ? d.items : d.view_sets->set_size(d.view_set[k]);
+    json sets = json::array();
+    for (const int32_t s : d.view_set) sets.push_back(s);
     return {{"items", d.atoms ? "atoms" : d.coarse ? "coarse nucleotides" : "nucleotides"}, {"spheres_per_nucleosome", d.items},
             {"strand", range(d.strand->nucleosomes)}, {"mask_id", name(d.mask)},
             {"fade", {{"scope", range(d.fade.scope)}, {"ends", d.fade.ends}}},
             {"visible_nucleosomes", nucs}, {"instances", uint64_t{d.items} * d.visible.size()},
-            {"occlusion_phases", d.occlusion_phases}};
+            {"occlusion_phases", d.occlusion_phases}, {"view_sets", sets}, {"instances_after_view_sets", drawn}};
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "core/io/cache.hpp"
+#include "core/io/directory_store.hpp"
 #include "core/io/error.hpp"
 #include "core/synth/generator.hpp"
 #include "test_util.hpp"
@@ -102,6 +103,24 @@ TEST(Native, CacheLoadsAndRegeneratesBadFiles) {
     EXPECT_NE(c.note.find("regenerating"), std::string::npos);
     test::expect_same_genome(a.genome, c.genome, 0.f);
     ::unsetenv("XDG_CACHE_HOME");
+}
+
+TEST(DirectoryStore, KeepsBytesByNameAndAnswersNoneWhenItCannot) {
+    // The frame layer's store on a directory (the view sets): bytes back
+    // by name, a missing name none, a directory it cannot make no entry.
+    io::DirectoryStore store(test::temp_path("store") + "/nested");
+    EXPECT_FALSE(store.load("a.bin").has_value());
+    const std::string bytes("\0\1\2 three", 9);
+    store.save("a.bin", bytes);
+    ASSERT_TRUE(store.load("a.bin").has_value());
+    EXPECT_EQ(*store.load("a.bin"), bytes);
+    store.save("a.bin", "new");
+    EXPECT_EQ(*store.load("a.bin"), "new");
+    const std::string file = test::temp_path("a-file");
+    write_bytes(file, "x");
+    io::DirectoryStore under_a_file(file + "/sub");
+    EXPECT_NO_THROW(under_a_file.save("b.bin", bytes));
+    EXPECT_FALSE(under_a_file.load("b.bin").has_value());
 }
 
 // A native file is mapped: the genome's arrays are views of the file's
