@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs each fuzz target for N seconds (default 60) from the test fixtures:
-#   fuzz/run.sh [seconds] [target...]      targets: gss 3dg native template ndb n3d nucle3d sw g3d cmm bead_pdb
+#   fuzz/run.sh [seconds] [target...]      targets: gss 3dg native template ndb n3d nucle3d sw g3d cmm bead_pdb view_sets
 # Build first: cmake --preset fuzz && cmake --build --preset fuzz
 # RUNS=n runs n inputs per target instead of a time limit (the campaign in
 # docs/BENCHMARKS.md); CORPUS_DIR=dir keeps each target's corpus in dir/<target>.
@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 secs=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(gss 3dg native template ndb n3d nucle3d sw g3d cmm bead_pdb)
+[ ${#targets[@]} -eq 0 ] && targets=(gss 3dg native template ndb n3d nucle3d sw g3d cmm bead_pdb view_sets)
 bin=build/fuzz/fuzz
 for t in "${targets[@]}"; do
   case $t in
@@ -21,6 +21,7 @@ for t in "${targets[@]}"; do
     g3d) seeds=(tests/data/g3d tests/data/malformed); max_len=16384 ;;
     cmm) seeds=(tests/data/cmm tests/data/malformed); max_len=8192 ;;
     bead_pdb) seeds=(tests/data/bead_pdb tests/data/malformed); max_len=8192 ;;
+    view_sets) seeds=(tests/data/view_sets); max_len=16384 ;;
     *) echo "unknown fuzz target $t"; exit 2 ;;
   esac
   if [ -n "${CORPUS_DIR:-}" ]; then work=$CORPUS_DIR/$t; mkdir -p "$work"; else work=$(mktemp -d); fi
