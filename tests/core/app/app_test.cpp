@@ -15,20 +15,14 @@
 #include "core/app/script.hpp"
 #include "core/app/search.hpp"
 #include "core/synth/generator.hpp"
+#include "../mini_genome.hpp"
 
 using namespace st;
 using app::Navigator;
 
 namespace {
 
-const Genome& mini() {
-    static const Genome g = [] {
-        synth::GeneratorOptions o;
-        synth::apply_preset("mini", o);
-        return synth::generate(o);
-    }();
-    return g;
-}
+using test::mini;
 
 // chr17 at its real length, down to fibers: where TP53 is.
 const Genome& chr17() {

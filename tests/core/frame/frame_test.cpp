@@ -14,6 +14,7 @@
 #include "core/io/native.hpp"
 #include "core/molecule/template.hpp"
 #include "core/synth/generator.hpp"
+#include "../mini_genome.hpp"
 
 using namespace st;
 using frame::MaskId;
@@ -21,14 +22,7 @@ using frame::PickResult;
 
 namespace {
 
-const Genome& mini() {
-    static const Genome g = [] {
-        synth::GeneratorOptions o;
-        synth::apply_preset("mini", o);
-        return synth::generate(o);
-    }();
-    return g;
-}
+using test::mini;
 
 // A camera at the origin looking down -z with a 90 degree field of view:
 // the side planes are |x| = z and |y| = z (square viewport).

@@ -18,6 +18,7 @@
 #include "core/frame/view_sets.hpp"
 #include "core/molecule/template.hpp"
 #include "core/synth/generator.hpp"
+#include "../mini_genome.hpp"
 
 using namespace st;
 
@@ -27,14 +28,7 @@ frame::TemplateItem sphere(float x, float y, float z, float r) { return {x, y, z
 
 double dot(Vec3 a, Vec3 b) { return double{a.x} * b.x + double{a.y} * b.y + double{a.z} * b.z; }
 
-const Genome& mini() {
-    static const Genome g = [] {
-        synth::GeneratorOptions o;
-        synth::apply_preset("mini", o);
-        return synth::generate(o);
-    }();
-    return g;
-}
+using test::mini;
 
 frame::Frame frame_at(double s, frame::FrameCache& cache, const scale::ScaleParams& p = {}) {
     const frame::Assets assets{&molecule::builtin_template(), nullptr};

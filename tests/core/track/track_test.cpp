@@ -23,6 +23,7 @@
 #include "core/track/aggregate.hpp"
 #include "core/track/track_files.hpp"
 #include "core/track/track_reader.hpp"
+#include "../mini_genome.hpp"
 
 using namespace st;
 
@@ -43,14 +44,7 @@ std::string error_of(F&& f) {
     return "";
 }
 
-const Genome& mini() {
-    static const Genome g = [] {
-        synth::GeneratorOptions o;
-        synth::apply_preset("mini", o);
-        return synth::generate(o);
-    }();
-    return g;
-}
+using test::mini;
 
 // Two copies of chrA (10 kb) and one chrB (5 kb): loci of 1 kb with gaps
 // (explicit ends), fibers of 100 bp inside them.
