@@ -158,6 +158,7 @@ add_library(st_frame STATIC
   frame/culler.cpp
   frame/occlusion.cpp
   frame/view_sets.cpp
+  frame/seen_now.cpp
   frame/frame_json.cpp
   frame/pick.cpp)
 target_include_directories(st_frame PUBLIC ${PROJECT_SOURCE_DIR}/src)

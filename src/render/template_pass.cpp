@@ -66,6 +66,8 @@ TemplatePass::Shading::Shading(GlApi api, const char* fragment, const char* defi
 TemplatePass::TemplatePass(GlApi api) : quads_(api, "sphere.frag"), sprites_(api, "sprite.frag"), api_(api) {
     glGenVertexArrays(1, &vao_);
     glGenBuffers(1, &instances_);
+    glGenBuffers(1, &seen_points_);
+    glGenBuffers(1, &seen_quads_);
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture_);
     point_limit_px_ = point_sprite_limit(kMaxSpritePx, kMinSpritePx);
 }
@@ -81,6 +83,8 @@ const TemplatePass::Shading& TemplatePass::shading(bool points, bool tested) {
 TemplatePass::~TemplatePass() {
     glDeleteVertexArrays(1, &vao_);
     glDeleteBuffers(1, &instances_);
+    glDeleteBuffers(1, &seen_points_);
+    glDeleteBuffers(1, &seen_quads_);
 }
 
 uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const frame::Theme& t, GpuCache& gpu, int& draws,
@@ -174,57 +178,107 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
                 return static_cast<size_t>(bytes);
             }, GL_ELEMENT_ARRAY_BUFFER);
         }
-        // A list of instances (uploaded, from the first) and their view sets
-        // (null: none): all as sprites, each sphere too large for one left
-        // out, and [0, big) as quads for those; or, without sprites, all as
-        // quads. Instances with a view set are drawn as sprites from it, a
-        // draw per set (grouped here; the big ones keep every item).
+        // The nearest instances' per-frame lists (frame::TemplateDraw::
+        // seen_instance): streamed each frame, as sprite indices and, for
+        // those with spheres too large for a sprite, quad vertex indices.
+        seen_of_.assign(d.visible.size(), -1);
+        const bool any_seen = sprites && !d.seen_instance.empty();
+        if (any_seen) {
+            for (size_t j = 0; j < d.seen_instance.size(); ++j) seen_of_[d.seen_instance[j]] = static_cast<int32_t>(j);
+            glBindVertexArray(vao_);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, seen_points_);
+            glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(d.seen_items.size() * sizeof(uint16_t)), d.seen_items.data(), GL_STREAM_DRAW);
+            seen_quad_indices_.clear();
+            for (const uint16_t item : d.seen_items)
+                for (uint32_t c = 0; c < 6; ++c) seen_quad_indices_.push_back(uint32_t{item} * 6 + c);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, seen_quads_);
+            glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(seen_quad_indices_.size() * sizeof(uint32_t)), seen_quad_indices_.data(), GL_STREAM_DRAW);
+        }
+        // A list of instances (uploaded, from the first), their view sets
+        // (null: none) and per-frame lists (null: none): all as sprites,
+        // each sphere too large for one left out, and [0, big) as quads for
+        // those; or, without sprites, all as quads. Grouped here: those
+        // with a per-frame list each drawn from it; then those drawn whole;
+        // then those with a view set, a draw per set (the big ones keep
+        // every item of a set).
         std::vector<frame::NucleosomeInstance>& ordered = ordered_;
         std::vector<std::pair<int32_t, GLsizei>>& by_set = by_set_;
-        auto draw_list = [&](const frame::NucleosomeInstance* list, const int32_t* sets, GLsizei count, GLsizei big, bool tested) {
-            GLsizei full = count;
-            by_set.clear();
-            if (sets && set_items) {
-                for (GLsizei i = 0; i < count; ++i) by_set.push_back({i < big ? -1 : sets[i], i});
-                std::stable_sort(by_set.begin(), by_set.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-                ordered.clear();
-                for (const auto& [set, i] : by_set) ordered.push_back(list[i]);
-                list = ordered.data();
-                full = static_cast<GLsizei>(std::find_if(by_set.begin(), by_set.end(), [](const auto& e) { return e.first >= 0; }) - by_set.begin());
-            }
-            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count * sizeof(frame::NucleosomeInstance)), list, GL_STREAM_DRAW);
-            set_instance_attributes(0);
-            uint64_t spheres = uint64_t{d.items} * static_cast<uint64_t>(full);
-            if (sprites) {
-                if (api_ == GlApi::Desktop33) glEnable(GL_PROGRAM_POINT_SIZE);  // always on in ES
-                use(true, point_limit_px_, tested);
-                if (full > 0) {
-                    glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(d.items), full);
-                    ++draws;
-                }
-                if (full < count) glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, set_items);
-                for (GLsizei first = full; first < count;) {
-                    const int32_t set = by_set[static_cast<size_t>(first)].first;
-                    GLsizei last = first;
-                    while (last < count && by_set[static_cast<size_t>(last)].first == set) ++last;
-                    const frame::ViewSets& vs = *d.view_sets;
-                    const auto set_size = static_cast<GLsizei>(vs.set_size(set));
-                    set_instance_attributes(static_cast<size_t>(first));
-                    glDrawElementsInstanced(GL_POINTS, set_size, GL_UNSIGNED_SHORT,
-                                            reinterpret_cast<const void*>(uintptr_t{vs.offsets[static_cast<size_t>(set)]} * sizeof(uint16_t)), last - first);
-                    ++draws;
-                    spheres += static_cast<uint64_t>(set_size) * static_cast<uint64_t>(last - first);
-                    first = last;
-                }
-                if (big > 0) {
-                    set_instance_attributes(0);
-                    use(false, point_limit_px_, tested);
-                    glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), big);
-                    ++draws;
-                }
-            } else {
+        constexpr int32_t kOwnList = -2;
+        auto draw_list = [&](const frame::NucleosomeInstance* list, const int32_t* sets, const int32_t* seen, GLsizei count, GLsizei big, bool tested) {
+            if (!sprites) {
+                glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count * sizeof(frame::NucleosomeInstance)), list, GL_STREAM_DRAW);
+                set_instance_attributes(0);
                 use(false, 0.0f, tested);
                 glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), count);
+                ++draws;
+                return uint64_t{d.items} * static_cast<uint64_t>(count);
+            }
+            by_set.clear();
+            for (GLsizei i = 0; i < count; ++i)
+                by_set.push_back({seen && seen[i] >= 0 ? kOwnList : sets && set_items && i >= big ? sets[i] : -1, i});
+            std::stable_sort(by_set.begin(), by_set.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+            ordered.clear();
+            for (const auto& [set, i] : by_set) ordered.push_back(list[i]);
+            auto first_key_over = [&](int32_t key) {
+                return static_cast<GLsizei>(std::find_if(by_set.begin(), by_set.end(), [key](const auto& e) { return e.first > key; }) - by_set.begin());
+            };
+            const GLsizei own = first_key_over(kOwnList), full = first_key_over(-1);
+            GLsizei full_big = own;  // the big ones drawn whole: a prefix of that group (the sort is stable)
+            while (full_big < full && by_set[static_cast<size_t>(full_big)].second < big) ++full_big;
+            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count * sizeof(frame::NucleosomeInstance)), ordered.data(), GL_STREAM_DRAW);
+            uint64_t spheres = uint64_t{d.items} * static_cast<uint64_t>(full - own);
+            auto own_list = [&](GLsizei e) {
+                const auto j = static_cast<size_t>(seen[by_set[static_cast<size_t>(e)].second]);
+                return std::pair<uint32_t, GLsizei>{d.seen_offsets[j], static_cast<GLsizei>(d.seen_offsets[j + 1] - d.seen_offsets[j])};
+            };
+            if (api_ == GlApi::Desktop33) glEnable(GL_PROGRAM_POINT_SIZE);  // always on in ES
+            use(true, point_limit_px_, tested);
+            if (own > 0) glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, seen_points_);
+            for (GLsizei e = 0; e < own; ++e) {
+                const auto [at, size] = own_list(e);
+                if (size == 0) continue;
+                set_instance_attributes(static_cast<size_t>(e));
+                glDrawElementsInstanced(GL_POINTS, size, GL_UNSIGNED_SHORT, reinterpret_cast<const void*>(uintptr_t{at} * sizeof(uint16_t)), 1);
+                ++draws;
+                spheres += static_cast<uint64_t>(size);
+            }
+            if (full > own) {
+                set_instance_attributes(static_cast<size_t>(own));
+                glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(d.items), full - own);
+                ++draws;
+            }
+            if (full < count) glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, set_items);
+            for (GLsizei first = full; first < count;) {
+                const int32_t set = by_set[static_cast<size_t>(first)].first;
+                GLsizei last = first;
+                while (last < count && by_set[static_cast<size_t>(last)].first == set) ++last;
+                const frame::ViewSets& vs = *d.view_sets;
+                const auto set_size = static_cast<GLsizei>(vs.set_size(set));
+                set_instance_attributes(static_cast<size_t>(first));
+                glDrawElementsInstanced(GL_POINTS, set_size, GL_UNSIGNED_SHORT,
+                                        reinterpret_cast<const void*>(uintptr_t{vs.offsets[static_cast<size_t>(set)]} * sizeof(uint16_t)), last - first);
+                ++draws;
+                spheres += static_cast<uint64_t>(set_size) * static_cast<uint64_t>(last - first);
+                first = last;
+            }
+            bool quads_in_use = false;
+            auto use_quads = [&] {
+                if (!quads_in_use) use(false, point_limit_px_, tested);
+                quads_in_use = true;
+            };
+            for (GLsizei e = 0; e < own; ++e) {
+                const auto [at, size] = own_list(e);
+                if (size == 0 || by_set[static_cast<size_t>(e)].second >= big) continue;
+                use_quads();
+                glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, seen_quads_);
+                set_instance_attributes(static_cast<size_t>(e));
+                glDrawElementsInstanced(GL_TRIANGLES, 6 * size, GL_UNSIGNED_INT, reinterpret_cast<const void*>(uintptr_t{at} * 6 * sizeof(uint32_t)), 1);
+                ++draws;
+            }
+            if (full_big > own) {
+                use_quads();
+                set_instance_attributes(static_cast<size_t>(own));
+                glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), full_big - own);
                 ++draws;
             }
             return spheres;
@@ -236,7 +290,7 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
         const auto count = static_cast<GLsizei>(d.visible.size());
         const bool phased = occlusion && !d.occlusion_phases.empty();
         if (!phased) {  // the frame's list as it is
-            if (count > 0) n += draw_list(d.visible.data(), d.view_set.empty() ? nullptr : d.view_set.data(), count, all_big, false);
+            if (count > 0) n += draw_list(d.visible.data(), d.view_set.empty() ? nullptr : d.view_set.data(), any_seen ? seen_of_.data() : nullptr, count, all_big, false);
             check_gl("template pass");
             continue;
         }
@@ -253,14 +307,18 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
             }
             list.clear();
             list_sets_.clear();
+            list_seen_.clear();
             GLsizei big = 0;
             for (GLsizei i = from; i < to; ++i) {
                 if (tested && occlusion->pyramid->hides(v, frustum, d.visible[static_cast<size_t>(i)].pos, tt.radius)) continue;
                 list.push_back(d.visible[static_cast<size_t>(i)]);
                 if (!d.view_set.empty()) list_sets_.push_back(d.view_set[static_cast<size_t>(i)]);
+                list_seen_.push_back(seen_of_[static_cast<size_t>(i)]);
                 if (i < all_big) ++big;
             }
-            if (!list.empty()) n += draw_list(list.data(), list_sets_.empty() ? nullptr : list_sets_.data(), static_cast<GLsizei>(list.size()), big, tested);
+            if (!list.empty())
+                n += draw_list(list.data(), list_sets_.empty() ? nullptr : list_sets_.data(), any_seen ? list_seen_.data() : nullptr,
+                               static_cast<GLsizei>(list.size()), big, tested);
             from = to;
         }
         check_gl("template pass");

@@ -51,6 +51,10 @@ private:
     std::optional<Shading> quads_tested_, sprites_tested_;
     const Shading& shading(bool points, bool tested);
     GLuint vao_ = 0, instances_ = 0;
+    GLuint seen_points_ = 0, seen_quads_ = 0;  // element buffers of the per-frame lists, streamed
+    std::vector<uint32_t> seen_quad_indices_;  // scratch: their quads' vertex indices
+    std::vector<int32_t> seen_of_;             // scratch: per visible instance, its per-frame list (-1: none)
+    std::vector<int32_t> list_seen_;           // and per instance of one phase
     std::vector<frame::NucleosomeInstance> list_;  // scratch: the instances of one phase
     std::vector<int32_t> list_sets_;                 // and their view sets
     std::vector<frame::NucleosomeInstance> ordered_;  // a list grouped by view set

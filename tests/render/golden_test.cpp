@@ -558,6 +558,61 @@ TEST(GlRender, ViewSetsLeaveTheTemplateLevelsPictureAsItWas) {
     EXPECT_LT(static_cast<double>(submitted_sets), 0.8 * static_cast<double>(submitted_whole));
 }
 
+TEST(GlRender, PerFrameListsLeaveTheNearestNucleosomesPictureAsItWas) {
+    // The nearest nucleosomes drawn from their per-frame lists (frame::
+    // TemplateDraw::seen_instance: the atoms the rays found at or near the
+    // front) give the picture and picks of every atom drawn, with fewer
+    // spheres submitted. At 1280x720, where their atoms span enough rays
+    // (at 320x180 none is judged). Not pixel for pixel: an atom seen only
+    // between the rays may be left out (at most 0.1% of the pixels off by
+    // more than 32 of 255 and of the picks sampled; 124-598 pixels of
+    // 921,600 on the built-in genome when written).
+    constexpr int kBigW = 1280, kBigH = 720, kStep = 4;
+    render::Renderer big(gl().context, {kBigW, kBigH});
+    scale::ScaleParams p;
+    const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
+    size_t listed = 0;
+    uint64_t submitted_at_7[2] = {0, 0};  // with lists, without
+    auto draw = [&](const frame::Frame& f, Drawn& out) {
+        out.spheres = big.draw(f).spheres;
+        out.image = big.read_image();
+        for (int y = 0; y < kBigH; y += kStep)
+            for (int x = 0; x < kBigW; x += kStep) out.ids.push_back(big.pixel_ids(x, y));
+    };
+    for (double s : {6.0, 6.55, 7.0}) {
+        SCOPED_TRACE(s);
+        const frame::Frame f = frame::build_frame(human(), plan::build_plan(human(), s, 0, focus, p), p, gl().assets, {kBigW, kBigH}, gl().cache);
+        frame::Frame whole = f;
+        for (auto& l : whole.layers)
+            for (auto& d : l.templates)
+                if (!d.seen_instance.empty()) ++listed, d.seen_instance.clear(), d.seen_offsets.clear(), d.seen_items.clear();
+        Drawn expected, got;
+        draw(whole, expected);
+        draw(f, got);
+        constexpr int kOffBy = 32;
+        size_t pixels = 0, ids = 0;
+        for (size_t k = 0; k + 3 < got.image.rgba.size(); k += 4) {
+            int off = 0;
+            for (size_t c = 0; c < 4; ++c) off = std::max(off, std::abs(int{got.image.rgba[k + c]} - int{expected.image.rgba[k + c]}));
+            pixels += off > kOffBy ? 1 : 0;
+        }
+        for (size_t k = 0; k < got.ids.size(); ++k) ids += got.ids[k] == expected.ids[k] ? 0 : 1;
+        std::printf("per-frame lists at %.2f: %zu pixels off by more than %d of %d, %zu of %zu picks differ; %llu spheres, %llu without\n", s,
+                    pixels, kOffBy, kBigW * kBigH, ids, got.ids.size(), static_cast<unsigned long long>(got.spheres),
+                    static_cast<unsigned long long>(expected.spheres));
+        EXPECT_LE(pixels, static_cast<size_t>(kBigW * kBigH / 1000)) << "pixels differ";
+        EXPECT_LE(ids, got.ids.size() / 1000) << "picks differ";
+        if (s == 7.0) submitted_at_7[0] = got.spheres, submitted_at_7[1] = expected.spheres;
+    }
+    EXPECT_GT(listed, 0u) << "some template draw of the atom levels has per-frame lists at 1280x720";
+    // Fewer spheres at the atom level. Not at every point: a pixel that a
+    // left-out atom owned shows a farther one, and the occlusion phases'
+    // max-depth pyramid then hides fewer whole nucleosomes behind it (6.55:
+    // 1.13 M spheres against 0.95 M when written, yet 10-16% faster).
+    EXPECT_LT(submitted_at_7[0], submitted_at_7[1]);
+    gl().context.make_current();
+}
+
 TEST(GlRender, ANewHighlightShadedIntoTheLastFrameIsTheFrameDrawnWithIt) {
     // Renderer::recomposite with frame::set_highlight (the viewers' hover on
     // a still view) gives the pixels of the whole frame drawn with that

@@ -15,6 +15,7 @@
 #include "core/frame/colours.hpp"
 #include "core/frame/culler.hpp"
 #include "core/frame/occlusion.hpp"
+#include "core/frame/seen_now.hpp"
 #include "core/frame/view_sets.hpp"
 #include "core/molecule/template.hpp"
 
@@ -413,6 +414,27 @@ void assign_view_sets(TemplateDraw& d, const View& v, FrameCache& cache) {
     else d.view_set.clear();
 }
 
+// The per-frame visible items of the opaque instances nearest the eye
+// (TemplateDraw::seen_instance): those whose spheres are large on screen.
+void assign_seen_now(TemplateDraw& d, const View& v) {
+    if (!d.atoms || d.visible.empty() || (d.histone_alpha > 0 && d.histone_alpha < 1)) return;
+    std::vector<uint32_t> candidates;
+    for (uint32_t k = 0; k < d.visible.size(); ++k) {
+        const NucleosomeInstance& n = d.visible[k];
+        if (d.fade.ends > 0) {
+            const double from_start = static_cast<double>(n.nucleosome) - d.fade.scope.begin, to_end = static_cast<double>(d.fade.scope.end) - 1 - n.nucleosome;
+            if (std::min(from_start, to_end) < d.fade.ends) continue;
+        }
+        candidates.push_back(k);
+    }
+    const TemplateTables& tt = *d.tables;
+    SeenNow s = seen_now(v, tt.table(d.atoms, d.coarse), d.items, tt.median_atom, d.visible, candidates, d.view_sets.get(), d.view_set);
+    d.seen_instance = std::move(s.instance);
+    d.seen_offsets = std::move(s.offsets);
+    d.seen_items = std::move(s.items);
+    if (d.seen_instance.empty()) d.seen_offsets.clear();
+}
+
 // A template layer; coarse_ok: its nucleotides may be drawn from the coarse
 // table (no layer's atoms are masked by them).
 void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::ScaleParams& p, const Colours& colours, const Assets& a,
@@ -555,7 +577,10 @@ void add_template_layer(const Genome& g, const plan::Layer& pl, const scale::Sca
         add_links(strand->links, false, links_first);
         if (split) add_links(coarse, true, next_id);
     }
-    for (TemplateDraw& t : l.templates) assign_view_sets(t, view, cache);
+    for (TemplateDraw& t : l.templates) {
+        assign_view_sets(t, view, cache);
+        assign_seen_now(t, view);
+    }
     l.screen = screen;
 }
 

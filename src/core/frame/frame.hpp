@@ -205,6 +205,12 @@ struct TemplateDraw {
     // items left out would be hidden behind the instance's own.
     std::shared_ptr<const ViewSets> view_sets;
     std::vector<int32_t> view_set;
+    // Per-frame visible items (seen_now.hpp) of the instances nearest the
+    // eye: visible[seen_instance[j]] is drawn from items [seen_offsets[j],
+    // seen_offsets[j + 1]) of seen_items only (its view set, if any, not
+    // used). Same ids and picture, up to the rays' sampling.
+    std::vector<uint32_t> seen_instance, seen_offsets;
+    std::vector<uint16_t> seen_items;
 };
 
 // The smallest template draw drawn in occlusion phases (spheres): each phase

@@ -49,11 +49,21 @@ json template_draw(const TemplateDraw& d) {
         drawn += d.view_set.empty() || d.view_set[k] < 0 ? d.items : d.view_sets->set_size(d.view_set[k]);
     json sets = json::array();
     for (const int32_t s : d.view_set) sets.push_back(s);
+    // The nearest instances' per-frame lists replace their set (or every item).
+    json seen = json::array();
+    uint64_t drawn_now = drawn;
+    for (size_t j = 0; j < d.seen_instance.size(); ++j) {
+        const uint32_t k = d.seen_instance[j], size = d.seen_offsets[j + 1] - d.seen_offsets[j];
+        drawn_now -= d.view_set.empty() || d.view_set[k] < 0 ? d.items : d.view_sets->set_size(d.view_set[k]);
+        drawn_now += size;
+        seen.push_back({{"instance", k}, {"items", size}});
+    }
     return {{"items", d.atoms ? "atoms" : d.coarse ? "coarse nucleotides" : "nucleotides"}, {"spheres_per_nucleosome", d.items},
             {"strand", range(d.strand->nucleosomes)}, {"mask_id", name(d.mask)},
             {"fade", {{"scope", range(d.fade.scope)}, {"ends", d.fade.ends}}},
             {"visible_nucleosomes", nucs}, {"instances", uint64_t{d.items} * d.visible.size()},
-            {"occlusion_phases", d.occlusion_phases}, {"view_sets", sets}, {"instances_after_view_sets", drawn}};
+            {"occlusion_phases", d.occlusion_phases}, {"view_sets", sets}, {"instances_after_view_sets", drawn},
+            {"seen_now", seen}, {"instances_after_seen_now", drawn_now}};
 }
 
 }  // namespace
