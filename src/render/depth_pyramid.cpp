@@ -84,15 +84,18 @@ void DepthPyramid::build(const LayerTarget& g, int w, int h, GlRect valid) {
         const int x = k == 0 ? 0 : level_w_[0], y = k == 0 ? 0 : level_h_[0] - (level_h_[0] >> (k - 1));
         glCopyTexSubImage2D(GL_TEXTURE_2D, 0, x, y, 0, 0, level_w_[k], level_h_[k]);
     }
-    const auto r = static_cast<size_t>(kReadLevel);
-    read_.resize(static_cast<size_t>(level_w_[r]) * level_h_[r] * 4);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbos_[r]);
-    glReadPixels(0, 0, level_w_[r], level_h_[r], GL_RGBA_INTEGER, GL_UNSIGNED_INT, read_.data());
+    for (int k = kFirstReadLevel; k <= kReadLevel; ++k) {
+        auto& read = read_[static_cast<size_t>(k - kFirstReadLevel)];
+        const auto r = static_cast<size_t>(k);
+        read.resize(static_cast<size_t>(level_w_[r]) * level_h_[r] * 4);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, fbos_[r]);
+        glReadPixels(0, 0, level_w_[r], level_h_[r], GL_RGBA_INTEGER, GL_UNSIGNED_INT, read.data());
+    }
     check_gl("depth pyramid");
 }
 
 bool DepthPyramid::hides(const frame::View& v, const frame::Frustum& fr, const float centre[3], double radius) const {
-    if (read_.empty()) return false;
+    if (read_[kReadLevel - kFirstReadLevel].empty()) return false;
     frame::PixelRect box;
     fr.extend(box, {centre[0], centre[1], centre[2]}, radius);
     if (box.empty() || box.area() >= static_cast<long long>(w_) * h_) return false;  // off screen, or around the eye
@@ -101,14 +104,18 @@ bool DepthPyramid::hides(const frame::View& v, const frame::Frustum& fr, const f
     const double z = v.view[2] * d[0] + v.view[6] * d[1] + v.view[10] * d[2] + radius;
     if (-z <= v.near_nm) return false;
     const double depth = ((v.proj[10] * z + v.proj[14]) / -z) * 0.5 + 0.5;
-    const int block = kBlockPx << kReadLevel, lw = level_w_[kReadLevel], lh = level_h_[kReadLevel];
+    // The finest level read back where the box spans at most kMostTexels a side.
+    int level = kFirstReadLevel;
+    while (level < kReadLevel && std::max(box.x1 - box.x0, box.y1 - box.y0) > kMostTexels * (kBlockPx << level)) ++level;
+    const auto& read = read_[static_cast<size_t>(level - kFirstReadLevel)];
+    const int block = kBlockPx << level, lw = level_w_[static_cast<size_t>(level)], lh = level_h_[static_cast<size_t>(level)];
     // The box's rows count from the top, the pyramid's from the bottom.
     const int x0 = box.x0 / block, x1 = std::min(lw - 1, (box.x1 - 1) / block);
     const int y0 = (h_ - box.y1) / block, y1 = std::min(lh - 1, (h_ - box.y0 - 1) / block);
     for (int y = std::max(0, y0); y <= y1; ++y)
         for (int x = std::max(0, x0); x <= x1; ++x) {
             float far_depth;
-            const uint32_t bits = read_[(static_cast<size_t>(y) * lw + x) * 4];
+            const uint32_t bits = read[(static_cast<size_t>(y) * lw + x) * 4];
             std::memcpy(&far_depth, &bits, sizeof far_depth);
             if (depth <= far_depth + 1e-5) return false;
         }

@@ -33,12 +33,15 @@ public:
     // own. The screen triangle's vertex array must be bound.
     void build(const LayerTarget& g, int w, int h, GlRect valid);
     // Whether a sphere (world nm) is hidden wherever it could be drawn: its
-    // nearest point behind every texel of level kReadLevel (read back by
-    // build) that its silhouette's box touches. Frustum::extend's box, a
-    // margin of 1e-5 in depth: conservative. `fr` is Frustum(v), made once
-    // by the caller for all its spheres.
+    // nearest point behind every texel that its silhouette's box touches,
+    // at the finest level read back by build (kFirstReadLevel to
+    // kReadLevel) where the box spans at most kMostTexels a side.
+    // Frustum::extend's box, a margin of 1e-5 in depth: conservative. `fr`
+    // is Frustum(v), made once by the caller for all its spheres.
     bool hides(const frame::View& v, const frame::Frustum& fr, const float centre[3], double radius) const;
-    static constexpr int kReadLevel = 3;  // 32 pixels a texel: a few kB to read back
+    static constexpr int kFirstReadLevel = 1;  // 8 pixels a texel: 400 kB to read back at 1280x720
+    static constexpr int kReadLevel = 3;       // 32 pixels a texel
+    static constexpr int kMostTexels = 8;
     GLuint texture() const { return tex_; }  // the atlas of the levels (see allocate)
     int levels() const { return levels_; }
     int level0_width() const { return level_w_.empty() ? 0 : level_w_[0]; }
@@ -52,7 +55,7 @@ private:
     GLuint tex_ = 0;
     std::vector<GLuint> fbos_, level_tex_;
     std::vector<int> level_w_, level_h_;
-    std::vector<uint32_t> read_;  // level kReadLevel, RGBA per texel (GLES 3.0 reads integers so)
+    std::vector<uint32_t> read_[kReadLevel - kFirstReadLevel + 1];  // levels kFirstReadLevel.., RGBA per texel (GLES 3.0 reads integers so)
     int w_ = 0, h_ = 0, levels_ = 0, atlas_w_ = 0, atlas_h_ = 0;
 };
 

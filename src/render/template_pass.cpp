@@ -66,8 +66,8 @@ TemplatePass::Shading::Shading(GlApi api, const char* fragment, const char* defi
 TemplatePass::TemplatePass(GlApi api) : quads_(api, "sphere.frag"), sprites_(api, "sprite.frag"), api_(api) {
     glGenVertexArrays(1, &vao_);
     glGenBuffers(1, &instances_);
-    glGenBuffers(1, &seen_points_);
-    glGenBuffers(1, &seen_quads_);
+    glGenBuffers(1, &own_points_);
+    glGenBuffers(1, &own_quads_);
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture_);
     point_limit_px_ = point_sprite_limit(kMaxSpritePx, kMinSpritePx);
 }
@@ -83,8 +83,8 @@ const TemplatePass::Shading& TemplatePass::shading(bool points, bool tested) {
 TemplatePass::~TemplatePass() {
     glDeleteVertexArrays(1, &vao_);
     glDeleteBuffers(1, &instances_);
-    glDeleteBuffers(1, &seen_points_);
-    glDeleteBuffers(1, &seen_quads_);
+    glDeleteBuffers(1, &own_points_);
+    glDeleteBuffers(1, &own_quads_);
 }
 
 uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const frame::Theme& t, GpuCache& gpu, int& draws,
@@ -178,33 +178,66 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
                 return static_cast<size_t>(bytes);
             }, GL_ELEMENT_ARRAY_BUFFER);
         }
-        // The nearest instances' per-frame lists (frame::TemplateDraw::
-        // seen_instance): streamed each frame, as sprite indices and, for
-        // those with spheres too large for a sprite, quad vertex indices.
+        // Instances drawn from a list of their own: the nearest ones' per-
+        // frame lists (frame::TemplateDraw::seen_instance), and in a tested
+        // phase those with some of their atom clusters (TemplateTables::
+        // atom_clusters) hidden behind what is drawn. A phase's lists are
+        // streamed at its draw: 16-bit sprite indices, and 32-bit quad
+        // vertex indices for the instances with spheres too large for one.
         seen_of_.assign(d.visible.size(), -1);
-        const bool any_seen = sprites && !d.seen_instance.empty();
-        if (any_seen) {
+        if (sprites)
             for (size_t j = 0; j < d.seen_instance.size(); ++j) seen_of_[d.seen_instance[j]] = static_cast<int32_t>(j);
-            glBindVertexArray(vao_);
-            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, seen_points_);
-            glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(d.seen_items.size() * sizeof(uint16_t)), d.seen_items.data(), GL_STREAM_DRAW);
-            seen_quad_indices_.clear();
-            for (const uint16_t item : d.seen_items)
-                for (uint32_t c = 0; c < 6; ++c) seen_quad_indices_.push_back(uint32_t{item} * 6 + c);
-            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, seen_quads_);
-            glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(seen_quad_indices_.size() * sizeof(uint32_t)), seen_quad_indices_.data(), GL_STREAM_DRAW);
-        }
+        const frame::Frustum frustum(v);
+        const auto& clusters = tt.atom_clusters;
+        const uint32_t cluster_count = d.atoms ? (d.items + frame::TemplateTables::kClusterItems - 1) / frame::TemplateTables::kClusterItems : 0;
+        // visible[k]'s own list (appended to own_items_; own_ gets its place), or -1: none, or -2: nothing to draw.
+        auto own_list_of = [&](GLsizei k, bool tested) -> int32_t {
+            const auto i = static_cast<size_t>(k);
+            const uint32_t at = static_cast<uint32_t>(own_items_.size());
+            if (seen_of_[i] >= 0) {
+                const auto j = static_cast<size_t>(seen_of_[i]);
+                own_items_.insert(own_items_.end(), d.seen_items.begin() + d.seen_offsets[j], d.seen_items.begin() + d.seen_offsets[j + 1]);
+            } else {
+                if (!tested || !sprites || k < all_big || cluster_count == 0 || clusters.size() < cluster_count) return -1;
+                const frame::NucleosomeInstance& inst = d.visible[i];
+                cluster_seen_.assign(cluster_count, 0);
+                uint32_t seen = 0;
+                for (uint32_t c = 0; c < cluster_count; ++c) {
+                    const auto& b = clusters[c];
+                    const float w[3] = {inst.pos[0] + inst.rot[0] * b.x + inst.rot[1] * b.y + inst.rot[2] * b.z,
+                                        inst.pos[1] + inst.rot[3] * b.x + inst.rot[4] * b.y + inst.rot[5] * b.z,
+                                        inst.pos[2] + inst.rot[6] * b.x + inst.rot[7] * b.y + inst.rot[8] * b.z};
+                    cluster_seen_[c] = occlusion->pyramid->hides(v, frustum, w, b.r) ? 0 : 1;
+                    seen += cluster_seen_[c];
+                }
+                if (seen == cluster_count) return -1;
+                if (seen == 0) return -2;
+                const int32_t set = d.view_set.empty() || !set_items ? -1 : d.view_set[i];
+                constexpr uint32_t kPer = frame::TemplateTables::kClusterItems;
+                if (set >= 0) {
+                    const frame::ViewSets& vs = *d.view_sets;
+                    for (uint32_t q = vs.offsets[static_cast<size_t>(set)]; q < vs.offsets[static_cast<size_t>(set) + 1]; ++q)
+                        if (cluster_seen_[vs.items[q] / kPer]) own_items_.push_back(vs.items[q]);
+                } else {
+                    for (uint32_t c = 0; c < cluster_count; ++c)
+                        if (cluster_seen_[c])
+                            for (uint32_t item = c * kPer; item < std::min(d.items, (c + 1) * kPer); ++item) own_items_.push_back(static_cast<uint16_t>(item));
+                }
+            }
+            own_.push_back({at, static_cast<uint32_t>(own_items_.size()) - at});
+            return static_cast<int32_t>(own_.size()) - 1;
+        };
         // A list of instances (uploaded, from the first), their view sets
-        // (null: none) and per-frame lists (null: none): all as sprites,
-        // each sphere too large for one left out, and [0, big) as quads for
+        // (null: none) and own lists (-1: none): all as sprites, each
+        // sphere too large for one left out, and [0, big) as quads for
         // those; or, without sprites, all as quads. Grouped here: those
-        // with a per-frame list each drawn from it; then those drawn whole;
-        // then those with a view set, a draw per set (the big ones keep
-        // every item of a set).
+        // with a list of their own each drawn from it; then those drawn
+        // whole; then those with a view set, a draw per set (the big ones
+        // keep every item of a set).
         std::vector<frame::NucleosomeInstance>& ordered = ordered_;
         std::vector<std::pair<int32_t, GLsizei>>& by_set = by_set_;
         constexpr int32_t kOwnList = -2;
-        auto draw_list = [&](const frame::NucleosomeInstance* list, const int32_t* sets, const int32_t* seen, GLsizei count, GLsizei big, bool tested) {
+        auto draw_list = [&](const frame::NucleosomeInstance* list, const int32_t* sets, const int32_t* own, GLsizei count, GLsizei big, bool tested) {
             if (!sprites) {
                 glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count * sizeof(frame::NucleosomeInstance)), list, GL_STREAM_DRAW);
                 set_instance_attributes(0);
@@ -215,36 +248,36 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
             }
             by_set.clear();
             for (GLsizei i = 0; i < count; ++i)
-                by_set.push_back({seen && seen[i] >= 0 ? kOwnList : sets && set_items && i >= big ? sets[i] : -1, i});
+                by_set.push_back({own[i] >= 0 ? kOwnList : sets && set_items && i >= big ? sets[i] : -1, i});
             std::stable_sort(by_set.begin(), by_set.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
             ordered.clear();
             for (const auto& [set, i] : by_set) ordered.push_back(list[i]);
             auto first_key_over = [&](int32_t key) {
                 return static_cast<GLsizei>(std::find_if(by_set.begin(), by_set.end(), [key](const auto& e) { return e.first > key; }) - by_set.begin());
             };
-            const GLsizei own = first_key_over(kOwnList), full = first_key_over(-1);
-            GLsizei full_big = own;  // the big ones drawn whole: a prefix of that group (the sort is stable)
+            const GLsizei owning = first_key_over(kOwnList), full = first_key_over(-1);
+            GLsizei full_big = owning;  // the big ones drawn whole: a prefix of that group (the sort is stable)
             while (full_big < full && by_set[static_cast<size_t>(full_big)].second < big) ++full_big;
             glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count * sizeof(frame::NucleosomeInstance)), ordered.data(), GL_STREAM_DRAW);
-            uint64_t spheres = uint64_t{d.items} * static_cast<uint64_t>(full - own);
-            auto own_list = [&](GLsizei e) {
-                const auto j = static_cast<size_t>(seen[by_set[static_cast<size_t>(e)].second]);
-                return std::pair<uint32_t, GLsizei>{d.seen_offsets[j], static_cast<GLsizei>(d.seen_offsets[j + 1] - d.seen_offsets[j])};
-            };
+            uint64_t spheres = uint64_t{d.items} * static_cast<uint64_t>(full - owning);
+            auto own_of = [&](GLsizei e) { return own_[static_cast<size_t>(own[by_set[static_cast<size_t>(e)].second])]; };
+            if (owning > 0) {
+                glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, own_points_);
+                glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(own_items_.size() * sizeof(uint16_t)), own_items_.data(), GL_STREAM_DRAW);
+            }
             if (api_ == GlApi::Desktop33) glEnable(GL_PROGRAM_POINT_SIZE);  // always on in ES
             use(true, point_limit_px_, tested);
-            if (own > 0) glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, seen_points_);
-            for (GLsizei e = 0; e < own; ++e) {
-                const auto [at, size] = own_list(e);
-                if (size == 0) continue;
+            for (GLsizei e = 0; e < owning; ++e) {
+                const OwnList o = own_of(e);
+                if (o.size == 0) continue;
                 set_instance_attributes(static_cast<size_t>(e));
-                glDrawElementsInstanced(GL_POINTS, size, GL_UNSIGNED_SHORT, reinterpret_cast<const void*>(uintptr_t{at} * sizeof(uint16_t)), 1);
+                glDrawElementsInstanced(GL_POINTS, static_cast<GLsizei>(o.size), GL_UNSIGNED_SHORT, reinterpret_cast<const void*>(uintptr_t{o.at} * sizeof(uint16_t)), 1);
                 ++draws;
-                spheres += static_cast<uint64_t>(size);
+                spheres += o.size;
             }
-            if (full > own) {
-                set_instance_attributes(static_cast<size_t>(own));
-                glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(d.items), full - own);
+            if (full > owning) {
+                set_instance_attributes(static_cast<size_t>(owning));
+                glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(d.items), full - owning);
                 ++draws;
             }
             if (full < count) glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, set_items);
@@ -261,64 +294,70 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
                 spheres += static_cast<uint64_t>(set_size) * static_cast<uint64_t>(last - first);
                 first = last;
             }
-            bool quads_in_use = false;
-            auto use_quads = [&] {
-                if (!quads_in_use) use(false, point_limit_px_, tested);
-                quads_in_use = true;
-            };
-            for (GLsizei e = 0; e < own; ++e) {
-                const auto [at, size] = own_list(e);
-                if (size == 0 || by_set[static_cast<size_t>(e)].second >= big) continue;
-                use_quads();
-                glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, seen_quads_);
-                set_instance_attributes(static_cast<size_t>(e));
-                glDrawElementsInstanced(GL_TRIANGLES, 6 * size, GL_UNSIGNED_INT, reinterpret_cast<const void*>(uintptr_t{at} * 6 * sizeof(uint32_t)), 1);
-                ++draws;
+            // Quads for the spheres too large for a sprite: the big ones with
+            // a list of their own (as quad vertex indices), then those whole.
+            quad_indices_.clear();
+            std::vector<std::pair<GLsizei, uint32_t>>& big_own = big_own_;
+            big_own.clear();
+            for (GLsizei e = 0; e < owning; ++e) {
+                const OwnList o = own_of(e);
+                if (o.size == 0 || by_set[static_cast<size_t>(e)].second >= big) continue;
+                big_own.push_back({e, static_cast<uint32_t>(quad_indices_.size())});
+                for (uint32_t q = o.at; q < o.at + o.size; ++q)
+                    for (uint32_t c = 0; c < 6; ++c) quad_indices_.push_back(uint32_t{own_items_[q]} * 6 + c);
             }
-            if (full_big > own) {
-                use_quads();
-                set_instance_attributes(static_cast<size_t>(own));
-                glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), full_big - own);
+            if (!big_own.empty() || full_big > owning) use(false, point_limit_px_, tested);
+            if (!big_own.empty()) {
+                glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, own_quads_);
+                glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(quad_indices_.size() * sizeof(uint32_t)), quad_indices_.data(), GL_STREAM_DRAW);
+                for (const auto& [e, at] : big_own) {
+                    set_instance_attributes(static_cast<size_t>(e));
+                    glDrawElementsInstanced(GL_TRIANGLES, static_cast<GLsizei>(6 * own_of(e).size), GL_UNSIGNED_INT,
+                                            reinterpret_cast<const void*>(uintptr_t{at} * sizeof(uint32_t)), 1);
+                    ++draws;
+                }
+            }
+            if (full_big > owning) {
+                set_instance_attributes(static_cast<size_t>(owning));
+                glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * d.items), full_big - owning);
                 ++draws;
             }
             return spheres;
         };
-        // The draw's occlusion phases: the first untested, each later one
-        // tested against the depth pyramid of all drawn before it: whole
-        // instances here (their bounding spheres against the pyramid's read
-        // back level), their spheres in the vertex stage.
+        // The draw's occlusion phases (one, untested, without): the first
+        // untested, each later one tested against the depth pyramid of all
+        // drawn before it: whole instances and their atom clusters here
+        // (their bounding spheres against the pyramid's read back levels),
+        // their spheres in the vertex stage.
         const auto count = static_cast<GLsizei>(d.visible.size());
         const bool phased = occlusion && !d.occlusion_phases.empty();
-        if (!phased) {  // the frame's list as it is
-            if (count > 0) n += draw_list(d.visible.data(), d.view_set.empty() ? nullptr : d.view_set.data(), any_seen ? seen_of_.data() : nullptr, count, all_big, false);
-            check_gl("template pass");
-            continue;
-        }
-        const frame::Frustum frustum(v);
         std::vector<frame::NucleosomeInstance>& list = list_;
         GLsizei from = 0;
         for (size_t k = 0; from < count; ++k) {
-            const GLsizei to = k < d.occlusion_phases.size() ? std::clamp(static_cast<GLsizei>(d.occlusion_phases[k]), from, count) : count;
+            const GLsizei to = phased && k < d.occlusion_phases.size() ? std::clamp(static_cast<GLsizei>(d.occlusion_phases[k]), from, count) : count;
             if (to == from) continue;
-            const bool tested = from > 0;
+            const bool tested = phased && from > 0;
             if (tested) {
                 occlusion->build();
                 bind_draw_state(occlusion->pyramid->texture());
             }
             list.clear();
             list_sets_.clear();
-            list_seen_.clear();
+            list_own_.clear();
+            own_items_.clear();
+            own_.clear();
             GLsizei big = 0;
             for (GLsizei i = from; i < to; ++i) {
                 if (tested && occlusion->pyramid->hides(v, frustum, d.visible[static_cast<size_t>(i)].pos, tt.radius)) continue;
+                const int32_t own = own_list_of(i, tested);
+                if (own == -2) continue;  // every cluster hidden
                 list.push_back(d.visible[static_cast<size_t>(i)]);
                 if (!d.view_set.empty()) list_sets_.push_back(d.view_set[static_cast<size_t>(i)]);
-                list_seen_.push_back(seen_of_[static_cast<size_t>(i)]);
+                list_own_.push_back(own);
                 if (i < all_big) ++big;
             }
             if (!list.empty())
-                n += draw_list(list.data(), list_sets_.empty() ? nullptr : list_sets_.data(), any_seen ? list_seen_.data() : nullptr,
-                               static_cast<GLsizei>(list.size()), big, tested);
+                n += draw_list(list.data(), list_sets_.empty() ? nullptr : list_sets_.data(), list_own_.data(), static_cast<GLsizei>(list.size()), big, tested);
             from = to;
         }
         check_gl("template pass");

@@ -51,10 +51,19 @@ private:
     std::optional<Shading> quads_tested_, sprites_tested_;
     const Shading& shading(bool points, bool tested);
     GLuint vao_ = 0, instances_ = 0;
-    GLuint seen_points_ = 0, seen_quads_ = 0;  // element buffers of the per-frame lists, streamed
-    std::vector<uint32_t> seen_quad_indices_;  // scratch: their quads' vertex indices
-    std::vector<int32_t> seen_of_;             // scratch: per visible instance, its per-frame list (-1: none)
-    std::vector<int32_t> list_seen_;           // and per instance of one phase
+    // Instances drawn from lists of their own (a phase's, streamed): where
+    // in own_items_ each list lies.
+    struct OwnList {
+        uint32_t at, size;
+    };
+    GLuint own_points_ = 0, own_quads_ = 0;   // element buffers: sprite indices, quad vertex indices
+    std::vector<uint16_t> own_items_;         // scratch: a phase's lists
+    std::vector<OwnList> own_;
+    std::vector<uint32_t> quad_indices_;      // scratch: the big ones' quad vertex indices
+    std::vector<std::pair<GLsizei, uint32_t>> big_own_;  // (entry, first quad index)
+    std::vector<int32_t> seen_of_;            // scratch: per visible instance, its per-frame list (-1: none)
+    std::vector<uint8_t> cluster_seen_;       // scratch: per atom cluster of an instance, not hidden
+    std::vector<int32_t> list_own_;           // per instance of one phase, its own list (-1: none)
     std::vector<frame::NucleosomeInstance> list_;  // scratch: the instances of one phase
     std::vector<int32_t> list_sets_;                 // and their view sets
     std::vector<frame::NucleosomeInstance> ordered_;  // a list grouped by view set

@@ -170,6 +170,19 @@ TemplateTables make_tables(const molecule::NucleosomeTemplate& t, uint64_t key) 
     tt.median_nucleotide = median_radius(tt.nucleotides);
     tt.median_atom = median_radius(tt.atoms);
     tt.median_coarse = median_radius(tt.coarse);
+    // Each run's bounding sphere: about its atoms' mean centre.
+    for (size_t b = 0; b < tt.atoms.size(); b += TemplateTables::kClusterItems) {
+        const size_t e = std::min(tt.atoms.size(), b + TemplateTables::kClusterItems);
+        double m[3] = {0, 0, 0};
+        for (size_t i = b; i < e; ++i) m[0] += tt.atoms[i].x, m[1] += tt.atoms[i].y, m[2] += tt.atoms[i].z;
+        for (double& c : m) c /= static_cast<double>(e - b);
+        double r = 0;
+        for (size_t i = b; i < e; ++i) {
+            const double d[3] = {tt.atoms[i].x - m[0], tt.atoms[i].y - m[1], tt.atoms[i].z - m[2]};
+            r = std::max(r, std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) + tt.atoms[i].r);
+        }
+        tt.atom_clusters.push_back({static_cast<float>(m[0]), static_cast<float>(m[1]), static_cast<float>(m[2]), static_cast<float>(r * 1.0001)});
+    }
     return tt;
 }
 

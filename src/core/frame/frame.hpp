@@ -117,11 +117,21 @@ struct TemplateTables {
     float largest_nucleotide = 0, largest_atom = 0;  // radii of the largest sphere of each table, nm
     float median_nucleotide = 0, median_atom = 0;    // and of the median one
     float largest_coarse = 0, median_coarse = 0;
+    // The atom table in runs of kClusterItems (the template's order keeps a
+    // run together: a stretch of one strand or chain), each with the sphere
+    // that holds its atoms (template frame): a renderer may leave out a run
+    // hidden behind what it has drawn.
+    struct Cluster {
+        float x = 0, y = 0, z = 0, r = 0;  // nm
+    };
+    static constexpr uint32_t kClusterItems = 128;
+    std::vector<Cluster> atom_clusters;  // cluster k: atoms [k * kClusterItems, (k + 1) * kClusterItems)
     const std::vector<TemplateItem>& table(bool atom_table, bool coarse_table) const {
         return atom_table ? atoms : coarse_table ? coarse : nucleotides;
     }
     size_t bytes() const {
-        return (nucleotides.size() + atoms.size() + coarse.size()) * sizeof(TemplateItem) + nucleotide_strand.size() + sizeof(*this);
+        return (nucleotides.size() + atoms.size() + coarse.size()) * sizeof(TemplateItem) + nucleotide_strand.size() +
+               atom_clusters.size() * sizeof(Cluster) + sizeof(*this);
     }
 };
 

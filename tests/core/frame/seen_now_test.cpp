@@ -139,3 +139,30 @@ TEST(SeenNow, TheFrameListsTheNearestOpaqueInstancesAtTheAtomLevel) {
     for (const auto& l : small.layers)
         for (const auto& t : l.templates) EXPECT_TRUE(t.seen_instance.empty());
 }
+
+TEST(SeenNow, EachRunOfTheAtomTableLiesInItsClustersSphere) {
+    // TemplateTables::atom_clusters, which the renderer tests against the
+    // depth drawn (a run hidden behind it is left out): every atom of run
+    // k lies inside cluster k's sphere, and the spheres are small against
+    // the nucleosome's (else they would hide nothing the whole one does not).
+    scale::ScaleParams p;
+    frame::FrameCache cache;
+    const frame::Assets assets{&molecule::builtin_template(), nullptr};
+    const plan::Focus focus = plan::resolve_focus(test::mini(), plan::parse_focus("chr7"), p);
+    const frame::Frame f = frame::build_frame(test::mini(), plan::build_plan(test::mini(), 7.0, 0, focus, p), p, assets, {320, 180}, cache);
+    std::shared_ptr<const frame::TemplateTables> tt;
+    for (const auto& l : f.layers)
+        for (const auto& t : l.templates) tt = t.tables;
+    ASSERT_TRUE(tt);
+    constexpr uint32_t kPer = frame::TemplateTables::kClusterItems;
+    ASSERT_EQ(tt->atom_clusters.size(), (tt->atoms.size() + kPer - 1) / kPer);
+    double mean_r = 0;
+    for (size_t i = 0; i < tt->atoms.size(); ++i) {
+        const auto& a = tt->atoms[i];
+        const auto& c = tt->atom_clusters[i / kPer];
+        const double d = std::sqrt(double(a.x - c.x) * (a.x - c.x) + double(a.y - c.y) * (a.y - c.y) + double(a.z - c.z) * (a.z - c.z));
+        ASSERT_LE(d + a.r, c.r) << "atom " << i;
+    }
+    for (const auto& c : tt->atom_clusters) mean_r += c.r / static_cast<double>(tt->atom_clusters.size());
+    EXPECT_LT(mean_r, 0.4 * tt->radius);
+}
