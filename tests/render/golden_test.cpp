@@ -453,6 +453,23 @@ void expect_same_drawing(const Drawn& got, const Drawn& expected, int step) {
         }
 }
 
+// Pixels of got off by more than off_by in some channel from expected, and
+// sampled picks that differ (a changed front's pixel also shifts the
+// ambient occlusion around it, by less).
+struct Differing {
+    size_t pixels = 0, ids = 0;
+};
+Differing differing(const Drawn& got, const Drawn& expected, int off_by) {
+    Differing d;
+    for (size_t k = 0; k + 3 < got.image.rgba.size(); k += 4) {
+        int off = 0;
+        for (size_t c = 0; c < 4; ++c) off = std::max(off, std::abs(int{got.image.rgba[k + c]} - int{expected.image.rgba[k + c]}));
+        d.pixels += off > off_by ? 1 : 0;
+    }
+    for (size_t k = 0; k < got.ids.size(); ++k) d.ids += got.ids[k] == expected.ids[k] ? 0 : 1;
+    return d;
+}
+
 }  // namespace
 
 TEST(GlRender, ScissorAndOcclusionCullingChangeNothingDrawnOrPicked) {
@@ -537,16 +554,8 @@ TEST(GlRender, ViewSetsLeaveTheTemplateLevelsPictureAsItWas) {
                 if (d.view_sets) ++with_sets, d.view_sets.reset(), d.view_set.clear();
         const Drawn expected = draw_and_read(whole, 1);
         const Drawn got = draw_and_read(f, 1);
-        // Pixels off by more than kOffBy in a channel (a changed front's
-        // pixel also shifts the ambient occlusion around it, by less).
         constexpr int kOffBy = 32;
-        size_t pixels = 0, ids = 0;
-        for (size_t k = 0; k + 3 < got.image.rgba.size(); k += 4) {
-            int off = 0;
-            for (size_t c = 0; c < 4; ++c) off = std::max(off, std::abs(int{got.image.rgba[k + c]} - int{expected.image.rgba[k + c]}));
-            pixels += off > kOffBy ? 1 : 0;
-        }
-        for (size_t k = 0; k < got.ids.size(); ++k) ids += got.ids[k] == expected.ids[k] ? 0 : 1;
+        const auto [pixels, ids] = differing(got, expected, kOffBy);
         constexpr size_t kMostDiffering = kW * kH / 1000;
         std::printf("view sets at %.2f: %zu pixels off by more than %d, %zu ids differ, of %d\n", s, pixels, kOffBy, ids, kW * kH);
         EXPECT_LE(pixels, kMostDiffering) << "pixels differ";
@@ -590,13 +599,7 @@ TEST(GlRender, PerFrameListsLeaveTheNearestNucleosomesPictureAsItWas) {
         draw(whole, expected);
         draw(f, got);
         constexpr int kOffBy = 32;
-        size_t pixels = 0, ids = 0;
-        for (size_t k = 0; k + 3 < got.image.rgba.size(); k += 4) {
-            int off = 0;
-            for (size_t c = 0; c < 4; ++c) off = std::max(off, std::abs(int{got.image.rgba[k + c]} - int{expected.image.rgba[k + c]}));
-            pixels += off > kOffBy ? 1 : 0;
-        }
-        for (size_t k = 0; k < got.ids.size(); ++k) ids += got.ids[k] == expected.ids[k] ? 0 : 1;
+        const auto [pixels, ids] = differing(got, expected, kOffBy);
         std::printf("per-frame lists at %.2f: %zu pixels off by more than %d of %d, %zu of %zu picks differ; %llu spheres, %llu without\n", s,
                     pixels, kOffBy, kBigW * kBigH, ids, got.ids.size(), static_cast<unsigned long long>(got.spheres),
                     static_cast<unsigned long long>(expected.spheres));

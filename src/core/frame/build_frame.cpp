@@ -381,6 +381,14 @@ std::vector<uint32_t> occlusion_phases(const TemplateDraw& d, const Frustum& fr,
 // Tags that make a view set's cache key from its table's (TemplateDraw::view_sets).
 constexpr uint64_t kViewSetTag[3] = {0x56534e55ull, 0x5653434full, 0x5653414dull};  // "VSNU", "VSCO", "VSAM"
 
+// Whether an instance lies in its strand's faded ends (dithered: what lies
+// behind it shows through).
+bool in_end_fade(const TemplateDraw& d, const NucleosomeInstance& n) {
+    if (d.fade.ends <= 0) return false;
+    const double from_start = static_cast<double>(n.nucleosome) - d.fade.scope.begin, to_end = static_cast<double>(d.fade.scope.end) - 1 - n.nucleosome;
+    return std::min(from_start, to_end) < d.fade.ends;
+}
+
 // The view sets of a template draw: each instance seen whole and opaque
 // (not in the end fade, no histones half faded, not near the eye) whose
 // every ray from the eye lies in one set's cone is drawn from that set.
@@ -408,10 +416,7 @@ void assign_view_sets(TemplateDraw& d, const View& v, FrameCache& cache) {
     const double clear_nm = std::max(v.near_nm, double{v.near_fade_nm[1]});  // nearer, spheres are cut or shrunk
     for (size_t k = 0; k < d.visible.size(); ++k) {
         const NucleosomeInstance& n = d.visible[k];
-        if (d.fade.ends > 0) {
-            const double from_start = static_cast<double>(n.nucleosome) - d.fade.scope.begin, to_end = static_cast<double>(d.fade.scope.end) - 1 - n.nucleosome;
-            if (std::min(from_start, to_end) < d.fade.ends) continue;
-        }
+        if (in_end_fade(d, n)) continue;
         const double w[3] = {n.pos[0] - v.origin[0], n.pos[1] - v.origin[1], n.pos[2] - v.origin[2]};
         const double dist = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
         if (dist - tt.radius <= clear_nm) continue;
@@ -432,14 +437,8 @@ void assign_view_sets(TemplateDraw& d, const View& v, FrameCache& cache) {
 void assign_seen_now(TemplateDraw& d, const View& v) {
     if (!d.atoms || d.visible.empty() || (d.histone_alpha > 0 && d.histone_alpha < 1)) return;
     std::vector<uint32_t> candidates;
-    for (uint32_t k = 0; k < d.visible.size(); ++k) {
-        const NucleosomeInstance& n = d.visible[k];
-        if (d.fade.ends > 0) {
-            const double from_start = static_cast<double>(n.nucleosome) - d.fade.scope.begin, to_end = static_cast<double>(d.fade.scope.end) - 1 - n.nucleosome;
-            if (std::min(from_start, to_end) < d.fade.ends) continue;
-        }
-        candidates.push_back(k);
-    }
+    for (uint32_t k = 0; k < d.visible.size(); ++k)
+        if (!in_end_fade(d, d.visible[k])) candidates.push_back(k);
     const TemplateTables& tt = *d.tables;
     SeenNow s = seen_now(v, tt.table(d.atoms, d.coarse), d.items, tt.median_atom, d.visible, candidates, d.view_sets.get(), d.view_set);
     d.seen_instance = std::move(s.instance);

@@ -44,9 +44,9 @@ json template_draw(const TemplateDraw& d) {
     json nucs = json::array();
     for (const auto& v : d.visible) nucs.push_back(v.nucleosome);
     // The spheres the view sets leave (every item of an instance without one).
+    auto from_set = [&](size_t k) -> uint64_t { return d.view_set.empty() || d.view_set[k] < 0 ? d.items : d.view_sets->set_size(d.view_set[k]); };
     uint64_t drawn = 0;
-    for (size_t k = 0; k < d.visible.size(); ++k)
-        drawn += d.view_set.empty() || d.view_set[k] < 0 ? d.items : d.view_sets->set_size(d.view_set[k]);
+    for (size_t k = 0; k < d.visible.size(); ++k) drawn += from_set(k);
     json sets = json::array();
     for (const int32_t s : d.view_set) sets.push_back(s);
     // The nearest instances' per-frame lists replace their set (or every item).
@@ -54,8 +54,7 @@ json template_draw(const TemplateDraw& d) {
     uint64_t drawn_now = drawn;
     for (size_t j = 0; j < d.seen_instance.size(); ++j) {
         const uint32_t k = d.seen_instance[j], size = d.seen_offsets[j + 1] - d.seen_offsets[j];
-        drawn_now -= d.view_set.empty() || d.view_set[k] < 0 ? d.items : d.view_sets->set_size(d.view_set[k]);
-        drawn_now += size;
+        drawn_now = drawn_now - from_set(k) + size;
         seen.push_back({{"instance", k}, {"items", size}});
     }
     return {{"items", d.atoms ? "atoms" : d.coarse ? "coarse nucleotides" : "nucleotides"}, {"spheres_per_nucleosome", d.items},

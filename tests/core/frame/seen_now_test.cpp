@@ -53,6 +53,14 @@ frame::SeenNow judge(const frame::View& v, const std::vector<frame::TemplateItem
     return frame::seen_now(v, t, static_cast<uint32_t>(t.size()), median, inst, all, nullptr, {});
 }
 
+// The mini genome's atom level, focus chr7, in a viewport of that size.
+frame::Frame atom_level(frame::FrameCache& cache, frame::Viewport vp) {
+    scale::ScaleParams p;
+    const frame::Assets assets{&molecule::builtin_template(), nullptr};
+    const plan::Focus focus = plan::resolve_focus(test::mini(), plan::parse_focus("chr7"), p);
+    return frame::build_frame(test::mini(), plan::build_plan(test::mini(), 7.0, 0, focus, p), p, assets, vp, cache);
+}
+
 }  // namespace
 
 TEST(SeenNow, ASphereBehindALargerOneIsLeftOutAndOneBesideItKept) {
@@ -105,11 +113,8 @@ TEST(SeenNow, InstancesTooSmallForTheRaysOrNotCandidatesAreNotJudged) {
 }
 
 TEST(SeenNow, TheFrameListsTheNearestOpaqueInstancesAtTheAtomLevel) {
-    scale::ScaleParams p;
     frame::FrameCache cache;
-    const frame::Assets assets{&molecule::builtin_template(), nullptr};
-    const plan::Focus focus = plan::resolve_focus(test::mini(), plan::parse_focus("chr7"), p);
-    const frame::Frame f = frame::build_frame(test::mini(), plan::build_plan(test::mini(), 7.0, 0, focus, p), p, assets, {1280, 720}, cache);
+    const frame::Frame f = atom_level(cache, {1280, 720});
     const frame::TemplateDraw* d = nullptr;
     for (const auto& l : f.layers)
         for (const auto& t : l.templates)
@@ -135,7 +140,7 @@ TEST(SeenNow, TheFrameListsTheNearestOpaqueInstancesAtTheAtomLevel) {
     // The nearest one fills much of the screen: most of its atoms lie behind its front.
     EXPECT_LT(listed, uint64_t{d->items} * d->seen_instance.size() / 2);
     // A small viewport: the same nucleosomes' atoms span too few rays to be judged.
-    const frame::Frame small = frame::build_frame(test::mini(), plan::build_plan(test::mini(), 7.0, 0, focus, p), p, assets, {64, 36}, cache);
+    const frame::Frame small = atom_level(cache, {64, 36});
     for (const auto& l : small.layers)
         for (const auto& t : l.templates) EXPECT_TRUE(t.seen_instance.empty());
 }
@@ -145,11 +150,8 @@ TEST(SeenNow, EachRunOfTheAtomTableLiesInItsClustersSphere) {
     // depth drawn (a run hidden behind it is left out): every atom of run
     // k lies inside cluster k's sphere, and the spheres are small against
     // the nucleosome's (else they would hide nothing the whole one does not).
-    scale::ScaleParams p;
     frame::FrameCache cache;
-    const frame::Assets assets{&molecule::builtin_template(), nullptr};
-    const plan::Focus focus = plan::resolve_focus(test::mini(), plan::parse_focus("chr7"), p);
-    const frame::Frame f = frame::build_frame(test::mini(), plan::build_plan(test::mini(), 7.0, 0, focus, p), p, assets, {320, 180}, cache);
+    const frame::Frame f = atom_level(cache, {320, 180});
     std::shared_ptr<const frame::TemplateTables> tt;
     for (const auto& l : f.layers)
         for (const auto& t : l.templates) tt = t.tables;
