@@ -1,9 +1,12 @@
 // Two-level instancing: one instance per nucleosome (its position and
 // orientation), and per instance every sphere of the nucleosome template
 // (nucleotides or atoms), fetched from a texture by gl_VertexID: a point
-// sprite per sphere (u_points), or six vertices (two triangles) for the
-// spheres too large or too small for a sprite. The fragment stage is
-// sprite.frag for sprites, sphere.frag for quads.
+// sprite per sphere (the program variant built with POINTS), or six
+// vertices (two triangles) for the spheres too large or too small for a
+// sprite. The fragment stage is sprite.frag for sprites, sphere.frag for
+// quads. Variants, not uniform branches: llvmpipe runs both sides of a
+// branch for every vertex (docs/BENCHMARKS.md); COLOUR_MIX is built only
+// while the colouring changes.
 layout(location = 0) in vec3 a_pos;      // nucleosome centre, nm
 layout(location = 1) in vec3 a_rot0;     // rows of the template-to-world rotation
 layout(location = 2) in vec3 a_rot1;
@@ -34,7 +37,6 @@ uniform vec3 u_element_colours[7];  // C, N, O, P, S, other, the DNA's atoms ave
 uniform uvec2 u_scope;        // nucleosome range of the layer (end fade, local ids)
 uniform float u_fade;         // nucleosomes over which each end fades
 uniform float u_radius_scale;
-uniform bool u_points;         // this draw: one point per sphere (else six vertices per sphere)
 uniform float u_point_limit;   // largest sprite in pixels; 0: no point draw, every sphere a quad
 uniform vec2 u_viewport;       // pixels
 
@@ -90,8 +92,11 @@ vec3 colour_for(int mode, uint chrom, int element, int base) {
 }
 
 void main() {
-    int item = u_points ? gl_VertexID : gl_VertexID / 6;
-    int corner_index = u_points ? 0 : gl_VertexID % 6;
+#ifdef POINTS
+    int item = gl_VertexID;
+#else
+    int item = gl_VertexID / 6;
+#endif
     ivec2 at = ivec2(item % kTableColumns, 2 * (item / kTableColumns));
     vec4 t0 = texelFetch(u_template, at, 0);
     vec4 t1 = texelFetch(u_template, at + ivec2(0, 1), 0);
@@ -113,7 +118,9 @@ void main() {
     } else {
         int base = int(texelFetch(u_bases, ivec2(int(t1.y + 0.5), int(a_ids.x - u_scope.x)), 0).r * 255.0 + 0.5);
         col = colour_for(u_colouring, a_ids.y, element, base);
-        if (u_colour_mix > 0.0) col = mix(col, colour_for(u_colouring_to, a_ids.y, element, base), u_colour_mix);  // only while colours change
+#ifdef COLOUR_MIX
+        col = mix(col, colour_for(u_colouring_to, a_ids.y, element, base), u_colour_mix);
+#endif
     }
     if (!protein && (a_ids.y & 0x1000000u) != 0u) col = u_palette[(a_ids.y & 0xFFFFu) % 128u];  // highlighted (--highlight): at every level
     if (u_fade > 0.0) {
@@ -131,23 +138,23 @@ void main() {
     culled = culled || occluded(c, r);
 #endif
     vec2 sprite_centre = vec2(0.0);
-    float sprite = 0.0;
-    if (u_points || u_point_limit > 0.0) sprite = point_sprite(c, r, u_proj, u_viewport, sprite_centre);
-    if (u_points) {
-        // A point left out is a one-pixel point off screen: clipping may
-        // keep a wide point whose square reaches into the viewport.
-        bool drawn = !culled && sprite > 0.0 && sprite <= u_point_limit;
-        gl_PointSize = drawn ? sprite : 1.0;
-        gl_Position = drawn ? vec4(sprite_centre, 0.0, 1.0) : vec4(0.0, 0.0, 2.0, 1.0);
-        v_ray = c;  // unused: sprite.frag casts the ray through the pixel
-        return;
-    }
+#ifdef POINTS
+    float sprite = point_sprite(c, r, u_proj, u_viewport, sprite_centre);
+    // A point left out is a one-pixel point off screen: clipping may
+    // keep a wide point whose square reaches into the viewport.
+    bool drawn = !culled && sprite > 0.0 && sprite <= u_point_limit;
+    gl_PointSize = drawn ? sprite : 1.0;
+    gl_Position = drawn ? vec4(sprite_centre, 0.0, 1.0) : vec4(0.0, 0.0, 2.0, 1.0);
+    v_ray = c;  // unused: sprite.frag casts the ray through the pixel
+#else
     // After a point draw: only what it left out (a pixel of overlap, drawn
     // twice alike, so that rounding can leave no sphere out).
-    if (u_point_limit > 0.0 && sprite <= u_point_limit - 1.0) culled = true;
+    if (u_point_limit > 0.0 && point_sprite(c, r, u_proj, u_viewport, sprite_centre) <= u_point_limit - 1.0) culled = true;
+    int corner_index = gl_VertexID % 6;
     const vec2 corners[6] = vec2[6](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(-1.0, 1.0), vec2(-1.0, 1.0), vec2(1.0, -1.0), vec2(1.0, 1.0));
     vec3 p = impostor_corner(c, r, corners[corner_index], u_near);
     v_ray = p;
     gl_Position = u_proj * vec4(p, 1.0);
     if (culled) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
+#endif
 }

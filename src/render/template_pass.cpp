@@ -53,17 +53,19 @@ GLuint table_texture(const std::vector<frame::TemplateItem>& items, size_t& byte
 
 }  // namespace
 
-TemplatePass::Shading::Shading(GlApi api, const char* fragment, const char* defines)
+TemplatePass::Shading::Shading(GlApi api, const char* fragment, const std::string& defines)
     : prog(api, "template.vert", fragment, defines), scene(prog), table(prog.uniform("u_template")), bases(prog.uniform("u_bases")),
       items(prog.uniform("u_items")), parent_items(prog.uniform("u_parent_items")), mask_mode(prog.uniform("u_mask_mode")),
       radius_scale(prog.uniform("u_radius_scale")), base_colours(prog.uniform("u_base_colours")),
       element_colours(prog.uniform("u_element_colours")), histone_colours(prog.uniform("u_histone_colours")),
       histone_alpha(prog.uniform("u_histone_alpha")), parent_nucleotides(prog.uniform("u_parent_nucleotides")),
-      points(prog.uniform("u_points")), point_limit(prog.uniform("u_point_limit")), viewport(prog.uniform("u_viewport")),
+      point_limit(prog.uniform("u_point_limit")), viewport(prog.uniform("u_viewport")),
       id_base(prog.uniform("u_id_base")), occlusion(prog.uniform("u_occlusion")), occlusion_levels(prog.uniform("u_occlusion_levels")),
       occlusion_size(prog.uniform("u_occlusion_size")) {}
 
-TemplatePass::TemplatePass(GlApi api) : quads_(api, "sphere.frag"), sprites_(api, "sprite.frag"), api_(api) {
+TemplatePass::TemplatePass(GlApi api) : api_(api) {
+    shading(false, false, false);
+    shading(true, false, false);
     glGenVertexArrays(1, &vao_);
     glGenBuffers(1, &instances_);
     glGenBuffers(1, &own_points_);
@@ -72,11 +74,15 @@ TemplatePass::TemplatePass(GlApi api) : quads_(api, "sphere.frag"), sprites_(api
     point_limit_px_ = point_sprite_limit(kMaxSpritePx, kMinSpritePx);
 }
 
-const TemplatePass::Shading& TemplatePass::shading(bool points, bool tested) {
-    if (!tested) return points ? sprites_ : quads_;
-    constexpr const char* kTest = "#define OCCLUSION_TEST\n";
-    auto& s = points ? sprites_tested_ : quads_tested_;
-    if (!s) s.emplace(api_, points ? "sprite.frag" : "sphere.frag", kTest);
+const TemplatePass::Shading& TemplatePass::shading(bool points, bool tested, bool mix) {
+    auto& s = variants_[(points ? 1 : 0) + (tested ? 2 : 0) + (mix ? 4 : 0)];
+    if (!s) {
+        std::string defines;
+        if (points) defines += "#define POINTS\n";
+        if (tested) defines += "#define OCCLUSION_TEST\n";
+        if (mix) defines += "#define COLOUR_MIX\n";
+        s.emplace(api_, points ? "sprite.frag" : "sphere.frag", defines);
+    }
     return *s;
 }
 
@@ -110,7 +116,7 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
         // Both programs get the same uniforms; `points` and `limit` say
         // which spheres a draw takes (see template.vert).
         auto use = [&](bool points, float limit, bool tested) {
-            const Shading& sh = shading(points, tested);
+            const Shading& sh = shading(points, tested, l.colour_mix > 0);
             sh.prog.use();
             sh.scene.set(v, l, t, d.fade);
             glUniform3fv(sh.base_colours, 6, &t.bases[0].r);
@@ -126,7 +132,6 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
             glUniform1i(sh.mask_mode, d.mask == frame::MaskId::Nucleotide ? 1 : 0);
             glUniform1f(sh.radius_scale, 1.0f);
             glUniform2f(sh.viewport, static_cast<float>(v.width), static_cast<float>(v.height));
-            glUniform1i(sh.points, points ? 1 : 0);
             glUniform1f(sh.point_limit, limit);
             if (tested) {
                 glUniform1i(sh.occlusion, 2);

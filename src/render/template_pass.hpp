@@ -39,17 +39,17 @@ private:
     // fragment shader pays a branch for the other (17% of the fibers-to-
     // nucleosomes frame, where the sphere pass shares sphere.frag).
     struct Shading {
-        Shading(GlApi api, const char* fragment, const char* defines = "");
+        Shading(GlApi api, const char* fragment, const std::string& defines);
         Program prog;
         SceneUniforms scene;
         GLint table, bases, items, parent_items, mask_mode, radius_scale, base_colours, element_colours, histone_colours,
-            histone_alpha, parent_nucleotides, points, point_limit, viewport, id_base, occlusion, occlusion_levels, occlusion_size;
+            histone_alpha, parent_nucleotides, point_limit, viewport, id_base, occlusion, occlusion_levels, occlusion_size;
     };
-    Shading quads_, sprites_;
-    // The same with the occlusion test (template.vert's OCCLUSION_TEST), made
-    // on the first phased draw.
-    std::optional<Shading> quads_tested_, sprites_tested_;
-    const Shading& shading(bool points, bool tested);
+    // template.vert's variants (points: POINTS with sprite.frag, else
+    // sphere.frag; tested: OCCLUSION_TEST; mix: COLOUR_MIX), each made on
+    // its first draw but the two plain ones, made here.
+    std::optional<Shading> variants_[8];
+    const Shading& shading(bool points, bool tested, bool mix);
     GLuint vao_ = 0, instances_ = 0;
     // Instances drawn from lists of their own (a phase's, streamed): where
     // in own_items_ each list lies.

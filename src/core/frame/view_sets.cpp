@@ -116,15 +116,23 @@ std::vector<uint8_t> seen_along(const std::vector<TemplateItem>& table, uint32_t
     return seen;
 }
 
-uint64_t view_sets_key(const std::vector<TemplateItem>& table, uint32_t count) {
+uint64_t view_sets_key(const std::vector<TemplateItem>& table, uint32_t count, const ViewSetParams& p) {
     // FNV-1a over the bits of each sphere's centre and radius.
     count = std::min<uint32_t>(count, static_cast<uint32_t>(table.size()));
     uint64_t h = 1469598103934665603ull;
     auto mix = [&](uint32_t v) {
         for (int i = 0; i < 4; ++i) h = (h ^ ((v >> (8 * i)) & 0xFF)) * 1099511628211ull;
     };
+    auto mix_double = [&](double d) {
+        uint64_t b;
+        std::memcpy(&b, &d, sizeof(b));
+        mix(static_cast<uint32_t>(b)), mix(static_cast<uint32_t>(b >> 32));
+    };
     mix(static_cast<uint32_t>(kViewSetsVersion));
     mix(count);
+    mix(static_cast<uint32_t>(p.directions)), mix(static_cast<uint32_t>(p.samples));
+    for (const double d : p.cone_deg) mix_double(d);
+    for (const double d : {p.pixel_nm, p.depth_slack_nm, p.max_share}) mix_double(d);
     for (uint32_t i = 0; i < count; ++i)
         for (const float f : {table[i].x, table[i].y, table[i].z, table[i].r}) {
             uint32_t b;

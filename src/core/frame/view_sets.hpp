@@ -31,7 +31,10 @@ struct ViewSetParams {
     int directions = 400;          // cone centres, a Fibonacci sphere
     int samples = 600;             // orthographic views, a finer Fibonacci sphere
     // Half-angles of the cones, narrow to wide: a set of each per centre.
-    // A nucleosome 6 nm in radius spans 4 degrees from 86 nm, 16 from 22.
+    // The built-in nucleosome (9.3 nm in radius) spans 6 degrees from 90 nm,
+    // 25 from 22; its sets hold 48%, 64% and 78% of its atoms. A set at 18
+    // degrees (56%) took 7% off level 6's spheres but left one-pixel holes
+    // at silhouettes in two goldens: not kept (docs/BENCHMARKS.md).
     std::vector<double> cone_deg = {12, 24, 36};
     double pixel_nm = 0.1;         // of the orthographic views (an atom's radius is 0.12-0.2 nm)
     double depth_slack_nm = 0.1;   // a sphere this near the front at a pixel counts as seen
@@ -75,11 +78,12 @@ ViewSets make_view_sets(const std::vector<TemplateItem>& table, uint32_t count, 
 std::string encode(const ViewSets& vs);
 std::optional<ViewSets> decode_view_sets(std::string_view bytes, uint64_t key);
 
-// Bump when the making changes (ViewSetParams' defaults, the sampling):
-// part of every set's key, so stored sets of an older making are not read.
-inline constexpr uint64_t kViewSetsVersion = 1;
-// The key of the sets of the first `count` spheres of `table`: a hash of
-// their centres and radii and of kViewSetsVersion, the same in every run.
-uint64_t view_sets_key(const std::vector<TemplateItem>& table, uint32_t count);
+// Bump when the making changes (the sampling, the sets' meaning): part of
+// every set's key, so stored sets of an older making are not read.
+inline constexpr uint64_t kViewSetsVersion = 2;
+// The key of the sets of the first `count` spheres of `table` made with
+// `p`: a hash of their centres and radii, of p and of kViewSetsVersion, the
+// same in every run.
+uint64_t view_sets_key(const std::vector<TemplateItem>& table, uint32_t count, const ViewSetParams& p = {});
 
 }  // namespace st::frame

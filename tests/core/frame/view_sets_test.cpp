@@ -234,8 +234,12 @@ TEST(ViewSets, StoredBytesComeBackOrAreRefused) {
     bad = bytes;
     bad[bad.size() - 1] = static_cast<char>(0xFF);  // the last item's high byte: far beyond 40 spheres
     EXPECT_FALSE(frame::decode_view_sets(bad, key).has_value());
-    // The key follows the spheres and no run's addresses.
+    // The key follows the spheres and the making's parameters, and no run's addresses.
     EXPECT_EQ(frame::view_sets_key(t, 40), key);
+    EXPECT_NE(frame::view_sets_key(t, 40, p), key);
+    frame::ViewSetParams wider;
+    wider.cone_deg.push_back(48);
+    EXPECT_NE(frame::view_sets_key(t, 40, wider), key) << "sets stored with other cones are not read";
     t[5].r = 0.61f;
     EXPECT_NE(frame::view_sets_key(t, 40), key);
 }
