@@ -1,7 +1,9 @@
 // Shades one layer and blends it over what is drawn: 3D (diffuse light and
 // SSAO) mixed with flat by the flattening, the mask that keeps the layer
 // inside its parents' screen area in the layer below, the outline, and the
-// highlight (ids drawn lighter: a new one needs no new geometry).
+// highlight (ids drawn lighter: a new one needs no new geometry). Each of
+// these is a program variant (AO, MASKED, OUTLINE, HIGHLIGHT), not a
+// uniform branch: llvmpipe runs both sides of a branch for every pixel.
 in vec2 v_uv;
 uniform sampler2D u_albedo;
 uniform sampler2D u_normal;
@@ -9,10 +11,7 @@ uniform sampler2D u_ao;
 uniform usampler2D u_ids;
 uniform usampler2D u_mask_ids;   // ids of the mask layer
 uniform ivec4 u_mask_rect;       // pixels [xy, zw) where the mask layer drew this frame
-uniform bool u_use_ao;
-uniform bool u_masked;
 uniform float u_mask_strength;   // 1: hidden where the mask fails; less: that transparent
-uniform bool u_outline;
 uniform float u_flatten;
 uniform float u_opacity;
 uniform float u_ao_strength;
@@ -27,7 +26,8 @@ void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     vec4 alb = texelFetch(u_albedo, px, 0);
     bool covered = alb.a > 0.0;
-    if (u_outline) {
+#ifdef OUTLINE
+    {
         // One outline around the whole shape: covered pixels near uncovered ones.
         ivec2 size = textureSize(u_albedo, 0);
         bool edge = false;
@@ -38,9 +38,11 @@ void main() {
             }
         if (edge) { o_colour = vec4(u_outline_colour, u_opacity); return; }
     }
+#endif
     if (!covered) discard;
     float coverage = 1.0;
-    if (u_masked) {
+#ifdef MASKED
+    {
         uvec2 ids = texelFetch(u_ids, px, 0).xy;
         bool in_mask = all(greaterThanEqual(px, u_mask_rect.xy)) && all(lessThan(px, u_mask_rect.zw));
         uvec2 below = in_mask ? texelFetch(u_mask_ids, px, 0).xy : uvec2(0xFFFFFFFFu);
@@ -49,7 +51,9 @@ void main() {
             coverage = 1.0 - u_mask_strength;
         }
     }
-    if (u_highlight_ranges > 0) {
+#endif
+#ifdef HIGHLIGHT
+    {
         uint id = texelFetch(u_ids, px, 0).x;
         for (int i = 0; i < kMaxHighlightRanges; ++i) {
             if (i >= u_highlight_ranges) break;
@@ -59,15 +63,18 @@ void main() {
             }
         }
     }
+#endif
     vec3 n = normalize(texelFetch(u_normal, px, 0).xyz * 2.0 - 1.0);
     float ao = 1.0;
-    if (u_use_ao) {
+#ifdef AO
+    {
         // The half-resolution AO, smoothed by bilinear taps around the pixel.
         vec2 texel = 1.0 / vec2(textureSize(u_ao, 0));
         float sum = texture(u_ao, v_uv + texel * vec2(-0.75, -0.75)).r + texture(u_ao, v_uv + texel * vec2(0.75, -0.75)).r +
                     texture(u_ao, v_uv + texel * vec2(-0.75, 0.75)).r + texture(u_ao, v_uv + texel * vec2(0.75, 0.75)).r;
         ao = mix(1.0, sum / 4.0, u_ao_strength);
     }
+#endif
     vec3 light = normalize(vec3(0.35, 0.5, 1.0));
     float diffuse = max(dot(n, light), 0.0);
     vec3 shaded = alb.rgb * (0.35 + 0.75 * diffuse) * ao;

@@ -1,4 +1,4 @@
-// Ray-casts the sphere of a point sprite (template.vert built with POINTS, sphere.vert with u_points): a
+// Ray-casts the sphere of a point sprite (template.vert or sphere.vert built with POINTS): a
 // sprite has one vertex, so the view ray is made from the pixel itself.
 #include "sphere_shade.glsl"
 

@@ -45,37 +45,47 @@ void SsaoPass::draw(const frame::View& v, const frame::Ao& ao, const LayerTarget
     check_gl("SSAO pass");
 }
 
-CompositePass::CompositePass(GlApi api)
-    : prog_(api, "screen.vert", "composite.frag"), albedo_(prog_.uniform("u_albedo")), normal_(prog_.uniform("u_normal")),
-      ao_(prog_.uniform("u_ao")), ids_(prog_.uniform("u_ids")), mask_ids_(prog_.uniform("u_mask_ids")), mask_rect_(prog_.uniform("u_mask_rect")),
-      use_ao_(prog_.uniform("u_use_ao")), masked_(prog_.uniform("u_masked")), mask_strength_(prog_.uniform("u_mask_strength")), flatten_(prog_.uniform("u_flatten")),
-      opacity_(prog_.uniform("u_opacity")), ao_strength_(prog_.uniform("u_ao_strength")), outline_(prog_.uniform("u_outline")),
-      outline_colour_(prog_.uniform("u_outline_colour")), highlight_ids_(prog_.uniform("u_highlight_ids")),
-      highlight_ranges_(prog_.uniform("u_highlight_ranges")), highlight_amount_(prog_.uniform("u_highlight_amount")) {}
+CompositePass::Variant::Variant(GlApi api, const std::string& defines)
+    : prog(api, "screen.vert", "composite.frag", defines), albedo(prog.uniform("u_albedo")), normal(prog.uniform("u_normal")),
+      ao(prog.uniform("u_ao")), ids(prog.uniform("u_ids")), mask_ids(prog.uniform("u_mask_ids")), mask_rect(prog.uniform("u_mask_rect")),
+      mask_strength(prog.uniform("u_mask_strength")), flatten(prog.uniform("u_flatten")), opacity(prog.uniform("u_opacity")),
+      ao_strength(prog.uniform("u_ao_strength")), outline_colour(prog.uniform("u_outline_colour")),
+      highlight_ids(prog.uniform("u_highlight_ids")), highlight_ranges(prog.uniform("u_highlight_ranges")),
+      highlight_amount(prog.uniform("u_highlight_amount")) {}
+
+CompositePass::CompositePass(GlApi api) : api_(api) {
+    variants_[1].emplace(api_, "#define AO\n");  // the usual one, made with the renderer
+}
 
 void CompositePass::draw(const frame::Layer& l, const frame::Theme& t, const LayerTarget& g, GLuint ao_texture,
                          const LayerTarget* mask, GlRect mask_valid) {
-    prog_.use();
-    glUniform4i(mask_rect_, mask_valid.x, mask_valid.y, mask_valid.x + mask_valid.w, mask_valid.y + mask_valid.h);
-    bind(0, g.albedo, albedo_);
-    bind(1, g.normal, normal_);
-    bind(2, ao_texture, ao_);
-    bind(3, g.ids, ids_);
-    bind(4, mask ? mask->ids : g.ids, mask_ids_);
-    glUniform1i(use_ao_, l.ao.enabled ? 1 : 0);
-    glUniform1i(masked_, mask ? 1 : 0);
-    glUniform1f(mask_strength_, l.mask_strength);
-    glUniform1f(flatten_, l.flatten);
-    glUniform1f(opacity_, l.opacity);
-    glUniform1f(ao_strength_, l.ao.strength);
-    glUniform1i(outline_, l.outline ? 1 : 0);
-    glUniform3f(outline_colour_, t.outline.r, t.outline.g, t.outline.b);
     const auto ranges = static_cast<GLsizei>(std::min(l.highlight_ids.size(), frame::kMaxHighlightRanges));
+    const bool features[kFeatures] = {l.ao.enabled, mask != nullptr, l.outline, ranges > 0};
+    constexpr const char* kDefines[kFeatures] = {"#define AO\n", "#define MASKED\n", "#define OUTLINE\n", "#define HIGHLIGHT\n"};
+    int bits = 0;
+    std::string defines;
+    for (int f = 0; f < kFeatures; ++f)
+        if (features[f]) bits |= 1 << f, defines += kDefines[f];
+    auto& slot = variants_[bits];
+    if (!slot) slot.emplace(api_, defines);
+    const Variant& v = *slot;
+    v.prog.use();
+    glUniform4i(v.mask_rect, mask_valid.x, mask_valid.y, mask_valid.x + mask_valid.w, mask_valid.y + mask_valid.h);
+    bind(0, g.albedo, v.albedo);
+    bind(1, g.normal, v.normal);
+    bind(2, ao_texture, v.ao);
+    bind(3, g.ids, v.ids);
+    bind(4, mask ? mask->ids : g.ids, v.mask_ids);
+    glUniform1f(v.mask_strength, l.mask_strength);
+    glUniform1f(v.flatten, l.flatten);
+    glUniform1f(v.opacity, l.opacity);
+    glUniform1f(v.ao_strength, l.ao.strength);
+    glUniform3f(v.outline_colour, t.outline.r, t.outline.g, t.outline.b);
     std::array<GLuint, 2 * frame::kMaxHighlightRanges> ids{};
     for (GLsizei i = 0; i < ranges; ++i) ids[2 * static_cast<size_t>(i)] = l.highlight_ids[static_cast<size_t>(i)].begin, ids[2 * static_cast<size_t>(i) + 1] = l.highlight_ids[static_cast<size_t>(i)].end;
-    if (ranges > 0) glUniform2uiv(highlight_ids_, ranges, ids.data());
-    glUniform1i(highlight_ranges_, ranges);
-    glUniform1f(highlight_amount_, l.highlight_amount);
+    if (ranges > 0) glUniform2uiv(v.highlight_ids, ranges, ids.data());
+    glUniform1i(v.highlight_ranges, ranges);
+    glUniform1f(v.highlight_amount, l.highlight_amount);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     check_gl("composite pass");
 }

@@ -5,6 +5,9 @@
 // pass, since a pass of its own cost llvmpipe 7 ms a frame).
 #pragma once
 
+#include <optional>
+#include <string>
+
 #include "core/frame/frame.hpp"
 #include "render/gl_util.hpp"
 #include "render/targets.hpp"
@@ -39,9 +42,17 @@ public:
               GlRect mask_valid);
 
 private:
-    Program prog_;
-    GLint albedo_, normal_, ao_, ids_, mask_ids_, mask_rect_, use_ao_, masked_, mask_strength_, flatten_, opacity_, ao_strength_, outline_,
-        outline_colour_, highlight_ids_, highlight_ranges_, highlight_amount_;
+    // composite.frag with the features a layer uses (AO, MASKED, OUTLINE,
+    // HIGHLIGHT: one bit each), made on first use.
+    struct Variant {
+        Variant(GlApi api, const std::string& defines);
+        Program prog;
+        GLint albedo, normal, ao, ids, mask_ids, mask_rect, mask_strength, flatten, opacity, ao_strength, outline_colour, highlight_ids,
+            highlight_ranges, highlight_amount;
+    };
+    static constexpr int kFeatures = 4;
+    std::optional<Variant> variants_[1 << kFeatures];
+    GlApi api_;
 };
 
 // The vertex array bound while the full-screen passes draw (screen.vert

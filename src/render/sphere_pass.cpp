@@ -12,16 +12,24 @@ constexpr float kMinSpritePx = 8;
 
 }  // namespace
 
-SpherePass::Shading::Shading(GlApi api, const char* fragment)
-    : prog(api, "sphere.vert", fragment), scene(prog), index(prog.uniform("u_index")), id_offset(prog.uniform("u_id_offset")),
+SpherePass::Shading::Shading(GlApi api, const char* fragment, const std::string& defines)
+    : prog(api, "sphere.vert", fragment, defines), scene(prog), index(prog.uniform("u_index")), id_offset(prog.uniform("u_id_offset")),
       mask_parent(prog.uniform("u_mask_parent")), base_colours(prog.uniform("u_base_colours")),
       draw_alpha(prog.uniform("u_draw_alpha")), by_base(prog.uniform("u_by_base")), fade_by_parent(prog.uniform("u_fade_by_parent")),
-      points(prog.uniform("u_points")), point_limit(prog.uniform("u_point_limit")), viewport(prog.uniform("u_viewport")) {}
+      point_limit(prog.uniform("u_point_limit")), viewport(prog.uniform("u_viewport")) {}
 
-SpherePass::SpherePass(GlApi api) : quads_(api, "sphere.frag"), sprites_(api, "sprite.frag"), api_(api) {
+SpherePass::SpherePass(GlApi api) : api_(api) {
+    shading(false, false);
+    shading(true, false);
     glGenVertexArrays(1, &vao_);
     glGenBuffers(1, &indices_);
     point_limit_px_ = point_sprite_limit(kMaxSpritePx, kMinSpritePx);
+}
+
+const SpherePass::Shading& SpherePass::shading(bool points, bool mix) {
+    auto& s = variants_[(points ? 1 : 0) + (mix ? 2 : 0)];
+    if (!s) s.emplace(api_, points ? "sprite.frag" : "sphere.frag", std::string(points ? "#define POINTS\n" : "") + (mix ? "#define COLOUR_MIX\n" : ""));
+    return *s;
 }
 
 SpherePass::~SpherePass() {
@@ -50,7 +58,6 @@ uint64_t SpherePass::draw(const frame::View& v, const frame::Layer& l, const fra
             glUniform1i(sh.by_base, d.by_base ? 1 : 0);
             glUniform1i(sh.fade_by_parent, d.fade_by_parent ? 1 : 0);
             glUniform1ui(sh.id_offset, d.id_base - b.range.begin);
-            glUniform1i(sh.points, &sh == &sprites_ ? 1 : 0);
             glUniform1f(sh.point_limit, point_limit_px_);
             glUniform2f(sh.viewport, static_cast<float>(v.width), static_cast<float>(v.height));
         };
@@ -67,13 +74,15 @@ uint64_t SpherePass::draw(const frame::View& v, const frame::Layer& l, const fra
         // indexed points (gl_VertexID is the index, so ids and colours are
         // the block's); the large runs as usual.
         const bool culled = d.occlusion_culled && point_limit_px_ > 0 && d.occlusion_max_px <= point_limit_px_;
+        const bool mix = l.colour_mix > 0;
         if (culled && !d.visible.empty()) {
-            use(sprites_);
+            const Shading& sprites = shading(true, mix);
+            use(sprites);
             glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, stride, nullptr);
             glVertexAttribIPointer(1, 2, GL_UNSIGNED_INT, stride, reinterpret_cast<const void*>(uintptr_t{16}));
             glVertexAttribDivisor(0, 0);
             glVertexAttribDivisor(1, 0);
-            glUniform1ui(sprites_.index, b.range.begin);
+            glUniform1ui(sprites.index, b.range.begin);
             if (api_ == GlApi::Desktop33) glEnable(GL_PROGRAM_POINT_SIZE);
             glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_);
             glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(d.visible.size() * sizeof(uint32_t)), d.visible.data(),
@@ -96,7 +105,7 @@ uint64_t SpherePass::draw(const frame::View& v, const frame::Layer& l, const fra
             const Range& run = runs[k];
             // Sprites where every sphere of the run fits one, quads elsewhere.
             const bool sprites = !culled && point_limit_px_ > 0 && k < d.run_largest_px.size() && d.run_largest_px[k] <= point_limit_px_;
-            const Shading& sh = sprites ? sprites_ : quads_;
+            const Shading& sh = shading(sprites, mix);
             use(sh);
             const auto offset = static_cast<uintptr_t>(run.begin - b.range.begin) * sizeof(frame::SphereInstance);
             glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offset));

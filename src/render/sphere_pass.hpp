@@ -4,6 +4,10 @@
 // instanced quad per sphere for the rest.
 #pragma once
 
+#include <optional>
+#include <string>
+#include <vector>
+
 #include "core/frame/frame.hpp"
 #include "render/gl_util.hpp"
 #include "render/gpu_cache.hpp"
@@ -19,16 +23,17 @@ public:
     uint64_t draw(const frame::View& v, const frame::Layer& l, const frame::Theme& t, GpuCache& gpu, int& draws);
 
 private:
-    // sphere.vert with quads (sphere.frag) or point sprites (sprite.frag):
-    // separate programs, as in the template pass.
+    // sphere.vert with quads (sphere.frag) or point sprites (POINTS,
+    // sprite.frag): separate programs, as in the template pass; and each
+    // with COLOUR_MIX (made on first use) while the colouring changes.
     struct Shading {
-        Shading(GlApi api, const char* fragment);
+        Shading(GlApi api, const char* fragment, const std::string& defines);
         Program prog;
         SceneUniforms scene;
-        GLint index, id_offset, mask_parent, base_colours, draw_alpha, by_base, fade_by_parent, points,
-            point_limit, viewport;
+        GLint index, id_offset, mask_parent, base_colours, draw_alpha, by_base, fade_by_parent, point_limit, viewport;
     };
-    Shading quads_, sprites_;
+    std::optional<Shading> variants_[4];  // points + 2 * mix
+    const Shading& shading(bool points, bool mix);
     GLuint vao_ = 0;
     GLuint indices_ = 0;
     std::vector<Range> large_runs_;  // scratch  // element buffer of the occlusion-culled draws, refilled per draw
