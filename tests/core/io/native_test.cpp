@@ -4,6 +4,8 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <chrono>
+#include <filesystem>
 #include <gtest/gtest.h>
 
 #include "core/io/cache.hpp"
@@ -121,6 +123,33 @@ TEST(DirectoryStore, KeepsBytesByNameAndAnswersNoneWhenItCannot) {
     io::DirectoryStore under_a_file(file + "/sub");
     EXPECT_NO_THROW(under_a_file.save("b.bin", bytes));
     EXPECT_FALSE(under_a_file.load("b.bin").has_value());
+}
+
+TEST(DirectoryStore, DropsTheLeastRecentlyUsedOfAKindBeyondItsBound) {
+    // Sets of older makings must not pile up in the cache directory: past
+    // the bound, the files of the saved one's kind go, oldest use first;
+    // other kinds and the file just saved stay.
+    namespace fs = std::filesystem;
+    const std::string dir = test::temp_path("bounded-store");
+    io::DirectoryStore store(dir, 25);
+    const auto age = [&](const std::string& name, int seconds) {
+        fs::last_write_time(dir + "/" + name, fs::file_time_type::clock::now() - std::chrono::seconds(seconds));
+    };
+    store.save("viewsets-a.bin", std::string(10, 'a'));
+    age("viewsets-a.bin", 300);
+    store.save("viewsets-b.bin", std::string(10, 'b'));
+    age("viewsets-b.bin", 200);
+    store.save("other-x.bin", std::string(40, 'x'));  // another kind: counted apart, and kept though over the bound alone
+    EXPECT_TRUE(store.load("viewsets-a.bin").has_value());  // a is used now: b is the least recently used
+    store.save("viewsets-c.bin", std::string(10, 'c'));
+    EXPECT_TRUE(store.load("viewsets-a.bin").has_value());
+    EXPECT_FALSE(store.load("viewsets-b.bin").has_value()) << "the least recently used of the kind goes";
+    EXPECT_TRUE(store.load("viewsets-c.bin").has_value());
+    EXPECT_TRUE(store.load("other-x.bin").has_value());
+    store.save("viewsets-big.bin", std::string(30, 'z'));  // alone over the bound: every other of its kind goes, it stays
+    EXPECT_TRUE(store.load("viewsets-big.bin").has_value());
+    EXPECT_FALSE(store.load("viewsets-a.bin").has_value());
+    EXPECT_FALSE(store.load("viewsets-c.bin").has_value());
 }
 
 // A native file is mapped: the genome's arrays are views of the file's
