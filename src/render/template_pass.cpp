@@ -113,8 +113,8 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
             check_gl("strand bases");
             return tex;
         });
-        // Both programs get the same uniforms; `points` and `limit` say
-        // which spheres a draw takes (see template.vert).
+        // Every variant gets the same uniforms; the variant (points or
+        // quads) and `limit` say which spheres a draw takes (see template.vert).
         auto use = [&](bool points, float limit, bool tested) {
             const Shading& sh = shading(points, tested, l.colour_mix > 0);
             sh.prog.use();
