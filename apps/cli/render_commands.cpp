@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fmt/format.h>
+#include <stdexcept>
 #include <set>
 #include <iostream>
 #include <memory>
@@ -28,8 +29,12 @@
 #include "options.hpp"
 #include "progress.hpp"
 #include "core/frame/frame_json.hpp"
+#ifdef ST_HAVE_RENDER
 #include "render/renderer.hpp"
 #include "scene.hpp"
+#endif
+#include "assets.hpp"
+#include "core/frame/build_frame.hpp"
 #include "view_options.hpp"
 
 namespace st::cli {
@@ -69,6 +74,7 @@ void add_plan(CLI::App& app, Action& action) {
     });
 }
 
+#ifdef ST_HAVE_RENDER
 // Timing of `render --repeat N`: median, minimum and maximum of N frames
 // (frame layer + draw + read-back) after one warm-up, and each pass's median
 // from N more frames timed pass by pass (glFinish after each).
@@ -297,6 +303,26 @@ void add_tour(CLI::App& app, Action& action) {
         };
     });
 }
+#else
+// A build without the renderer (-DST_RENDER=OFF): render and tour are
+// there, and say so, rather than unknown.
+namespace {
+void add_without_renderer(CLI::App& app, Action& action, const char* name, const char* what) {
+    auto* c = app.add_subcommand(name, fmt::format("{} (not in this build: configured with -DST_RENDER=OFF)", what));
+    c->allow_extras();
+    c->callback([&action, name] {
+        action = [name]() -> int {
+            throw std::runtime_error(fmt::format("{}: this build of scaletrotter has no renderer (configured with -DST_RENDER=OFF); "
+                                                 "`plan` and `frame --json` show what would be drawn",
+                                                 name));
+        };
+    });
+}
+}  // namespace
+
+void add_render(CLI::App& app, Action& action) { add_without_renderer(app, action, "render", "render one point of the journey to PNG"); }
+void add_tour(CLI::App& app, Action& action) { add_without_renderer(app, action, "tour", "render the journey to a video"); }
+#endif
 
 void add_frame(CLI::App& app, Action& action) {
     auto* c = app.add_subcommand("frame", "print the frame of one point of the journey: what the renderer is given (no GL)");
