@@ -102,6 +102,15 @@ static GLuint link(GlApi api, const std::string& vertex_file, const std::string&
     return p;
 }
 
+std::string variant_defines(unsigned bits, std::initializer_list<const char*> names) {
+    std::string out;
+    unsigned bit = 0;
+    for (const char* name : names) {
+        if ((bits >> bit++) & 1u) out += std::string("#define ") + name + "\n";
+    }
+    return out;
+}
+
 Program::Program(GlApi api, const std::string& vertex_file, const std::string& fragment_file, const std::string& defines)
     : id_(link(api, vertex_file, fragment_file, defines)) {}
 Program::~Program() { glDeleteProgram(id_); }

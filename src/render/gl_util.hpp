@@ -4,6 +4,7 @@
 
 #include "render/gl.hpp"
 #include <stdexcept>
+#include <initializer_list>
 #include <string>
 
 #include "render/gl_context.hpp"
@@ -39,6 +40,11 @@ public:
 private:
     GLuint id_ = 0;
 };
+
+// The defines of a program variant: "#define NAME\n" for each bit set in
+// `bits`, bit i naming names[i] (the passes' variants: one bit per feature,
+// the bits also the variant's slot).
+std::string variant_defines(unsigned bits, std::initializer_list<const char*> names);
 
 // The text of an embedded shader file ("sphere.vert").
 const std::string& shader_source(const std::string& name);

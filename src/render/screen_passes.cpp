@@ -54,21 +54,19 @@ CompositePass::Variant::Variant(GlApi api, const std::string& defines)
       highlight_amount(prog.uniform("u_highlight_amount")) {}
 
 CompositePass::CompositePass(GlApi api) : api_(api) {
-    variants_[1].emplace(api_, "#define AO\n");  // the usual one, made with the renderer
+    variant(1u);  // AO alone, the usual one: made with the renderer
+}
+
+const CompositePass::Variant& CompositePass::variant(unsigned bits) {
+    auto& slot = variants_[bits];
+    if (!slot) slot.emplace(api_, variant_defines(bits, {"AO", "MASKED", "OUTLINE", "HIGHLIGHT"}));
+    return *slot;
 }
 
 void CompositePass::draw(const frame::Layer& l, const frame::Theme& t, const LayerTarget& g, GLuint ao_texture,
                          const LayerTarget* mask, GlRect mask_valid) {
     const auto ranges = static_cast<GLsizei>(std::min(l.highlight_ids.size(), frame::kMaxHighlightRanges));
-    const bool features[kFeatures] = {l.ao.enabled, mask != nullptr, l.outline, ranges > 0};
-    constexpr const char* kDefines[kFeatures] = {"#define AO\n", "#define MASKED\n", "#define OUTLINE\n", "#define HIGHLIGHT\n"};
-    int bits = 0;
-    std::string defines;
-    for (int f = 0; f < kFeatures; ++f)
-        if (features[f]) bits |= 1 << f, defines += kDefines[f];
-    auto& slot = variants_[bits];
-    if (!slot) slot.emplace(api_, defines);
-    const Variant& v = *slot;
+    const Variant& v = variant((l.ao.enabled ? 1u : 0u) | (mask ? 2u : 0u) | (l.outline ? 4u : 0u) | (ranges > 0 ? 8u : 0u));
     v.prog.use();
     glUniform4i(v.mask_rect, mask_valid.x, mask_valid.y, mask_valid.x + mask_valid.w, mask_valid.y + mask_valid.h);
     bind(0, g.albedo, v.albedo);

@@ -50,8 +50,8 @@ private:
         GLint albedo, normal, ao, ids, mask_ids, mask_rect, mask_strength, flatten, opacity, ao_strength, outline_colour, highlight_ids,
             highlight_ranges, highlight_amount;
     };
-    static constexpr int kFeatures = 4;
-    std::optional<Variant> variants_[1 << kFeatures];
+    std::optional<Variant> variants_[16];  // by the features' bits, in that order
+    const Variant& variant(unsigned bits);
     GlApi api_;
 };
 

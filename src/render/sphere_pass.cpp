@@ -27,8 +27,9 @@ SpherePass::SpherePass(GlApi api) : api_(api) {
 }
 
 const SpherePass::Shading& SpherePass::shading(bool points, bool mix) {
-    auto& s = variants_[(points ? 1 : 0) + (mix ? 2 : 0)];
-    if (!s) s.emplace(api_, points ? "sprite.frag" : "sphere.frag", std::string(points ? "#define POINTS\n" : "") + (mix ? "#define COLOUR_MIX\n" : ""));
+    const unsigned bits = (points ? 1u : 0u) | (mix ? 2u : 0u);
+    auto& s = variants_[bits];
+    if (!s) s.emplace(api_, points ? "sprite.frag" : "sphere.frag", variant_defines(bits, {"POINTS", "COLOUR_MIX"}));
     return *s;
 }
 

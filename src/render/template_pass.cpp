@@ -75,14 +75,9 @@ TemplatePass::TemplatePass(GlApi api) : api_(api) {
 }
 
 const TemplatePass::Shading& TemplatePass::shading(bool points, bool tested, bool mix) {
-    auto& s = variants_[(points ? 1 : 0) + (tested ? 2 : 0) + (mix ? 4 : 0)];
-    if (!s) {
-        std::string defines;
-        if (points) defines += "#define POINTS\n";
-        if (tested) defines += "#define OCCLUSION_TEST\n";
-        if (mix) defines += "#define COLOUR_MIX\n";
-        s.emplace(api_, points ? "sprite.frag" : "sphere.frag", defines);
-    }
+    const unsigned bits = (points ? 1u : 0u) | (tested ? 2u : 0u) | (mix ? 4u : 0u);
+    auto& s = variants_[bits];
+    if (!s) s.emplace(api_, points ? "sprite.frag" : "sphere.frag", variant_defines(bits, {"POINTS", "OCCLUSION_TEST", "COLOUR_MIX"}));
     return *s;
 }
 
