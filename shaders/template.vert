@@ -57,12 +57,10 @@ const float kOcclusionBlockPx = 4.0;  // DepthPyramid::kBlockPx
 // point lies behind the farthest depth of every pyramid texel that its
 // square (the point sprite's, which holds its silhouette) touches, read at
 // the level where that square spans at most two texels a side.
-bool occluded(vec3 c, float r) {
+// side, centre: the sphere's point sprite (point_sprite), made once for the test and the draw.
+bool occluded(vec3 c, float r, float side, vec2 centre) {
     float z = c.z + r;  // view depth of the nearest point (negative in front of the eye)
-    if (-z <= u_near) return false;
-    vec2 centre;
-    float side = point_sprite(c, r, u_proj, u_viewport, centre);
-    if (side <= 0.0 || side >= 1e29) return false;
+    if (-z <= u_near || side <= 0.0 || side >= 1e29) return false;
     int level = int(ceil(log2(max(side / kOcclusionBlockPx, 1.0))));
     if (level >= u_occlusion_levels) return false;
     float block = kOcclusionBlockPx * exp2(float(level));
@@ -134,12 +132,12 @@ void main() {
     uint nucleotide = local_nuc * u_parent_items + (protein ? u_parent_nucleotides + uint(chain) : uint(t1.y + 0.5));
     v_ids = uvec2(own, u_mask_mode == 1 ? nucleotide : a_ids.x);
     bool culled = impostor_culled(c, r, u_near, u_far) || alpha <= 0.0 || r <= 0.0;
-#ifdef OCCLUSION_TEST
-    culled = culled || occluded(c, r);
-#endif
     vec2 sprite_centre = vec2(0.0);
-#ifdef POINTS
     float sprite = point_sprite(c, r, u_proj, u_viewport, sprite_centre);
+#ifdef OCCLUSION_TEST
+    culled = culled || occluded(c, r, sprite, sprite_centre);
+#endif
+#ifdef POINTS
     // A point left out is a one-pixel point off screen: clipping may
     // keep a wide point whose square reaches into the viewport.
     bool drawn = !culled && sprite > 0.0 && sprite <= u_point_limit;
@@ -149,7 +147,7 @@ void main() {
 #else
     // After a point draw: only what it left out (a pixel of overlap, drawn
     // twice alike, so that rounding can leave no sphere out).
-    if (u_point_limit > 0.0 && point_sprite(c, r, u_proj, u_viewport, sprite_centre) <= u_point_limit - 1.0) culled = true;
+    if (u_point_limit > 0.0 && sprite <= u_point_limit - 1.0) culled = true;
     int corner_index = gl_VertexID % 6;
     const vec2 corners[6] = vec2[6](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(-1.0, 1.0), vec2(-1.0, 1.0), vec2(1.0, -1.0), vec2(1.0, 1.0));
     vec3 p = impostor_corner(c, r, corners[corner_index], u_near);

@@ -222,6 +222,7 @@ void Viewer::frame_loop() {
                 nav_->set_offset(opt_.view.offset);
                 input_.emplace(*nav_);
                 renderer_ = std::make_unique<render::Renderer>(*ctx_, frame::Viewport{std::max(16, fb_w_), std::max(16, fb_h_)});
+                if (profile_) renderer_->set_profiling(true);
                 have_frame_ = false;
                 hover_.reset();
                 dirty_ = true;
@@ -311,6 +312,10 @@ void Viewer::render_view(bool full) {
     frame_times_.push_back(frame_ms_);
     if (frame_times_.size() > kFrameTimesKept) frame_times_.pop_front();
     spheres_ = stats.spheres;
+    if (profile_)  // ST_RENDER_PROFILE=1, as for render: each frame's passes
+        spdlog::info("{} frame {}x{}: frame layer {:.1f} ms, spheres {:.1f} ms, SSAO {:.1f} ms, composite and outline {:.1f} ms, rest {:.1f} ms",
+                     full ? "full" : "motion", w, h, build_ms_, stats.pass_ms[render::kPassSpheres], stats.pass_ms[render::kPassSsao],
+                     stats.pass_ms[render::kPassComposite], stats.pass_ms[render::kPassOther]);
     have_frame_ = true;
     frame_full_ = full;
     dirty_ = false;

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <chrono>
+#include <cstdlib>
 #include <deque>
 #include <memory>
 #include <optional>
@@ -178,6 +179,7 @@ private:
     std::vector<app::ScriptStep> script_;
     size_t script_at_ = 0;
     bool scripted_ = false, script_failed_ = false, quit_ = false;
+    const bool profile_ = std::getenv("ST_RENDER_PROFILE") != nullptr;  // log each frame's passes, as render does
     Clock::time_point wait_until_{};
     Clock::time_point idle_wait_since_{};
     bool waiting_idle_ = false;

@@ -17,6 +17,10 @@ namespace {
 // where six vertices are a small part of a sphere's cost (chosen, not tuned).
 constexpr float kMaxSpritePx = 128;
 constexpr float kMinSpritePx = 8;  // a smaller GL limit: quads only
+// Spheres sent between flushes: llvmpipe rasterises a flushed batch on its
+// threads while this thread runs the vertex stage of the next; unflushed,
+// they wait for the phase's end (-4% at level 6, docs/BENCHMARKS.md).
+constexpr uint64_t kFlushSpheres = 50000;
 
 // Tags that make the two tables' GPU cache keys from the template's key.
 constexpr uint64_t kNucleotideTableTag = 0x4e55434cull;  // "NUCL"
@@ -237,6 +241,14 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
         std::vector<frame::NucleosomeInstance>& ordered = ordered_;
         std::vector<std::pair<int32_t, GLsizei>>& by_set = by_set_;
         constexpr int32_t kOwnList = -2;
+        uint64_t unflushed = 0;
+        auto pace = [&](uint64_t spheres) {
+            unflushed += spheres;
+            if (unflushed >= kFlushSpheres) {
+                glFlush();
+                unflushed = 0;
+            }
+        };
         auto draw_list = [&](const frame::NucleosomeInstance* list, const int32_t* sets, const int32_t* own, GLsizei count, GLsizei big, bool tested) {
             if (!sprites) {
                 glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count * sizeof(frame::NucleosomeInstance)), list, GL_STREAM_DRAW);
@@ -274,11 +286,13 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
                 glDrawElementsInstanced(GL_POINTS, static_cast<GLsizei>(o.size), GL_UNSIGNED_SHORT, reinterpret_cast<const void*>(uintptr_t{o.at} * sizeof(uint16_t)), 1);
                 ++draws;
                 spheres += o.size;
+                pace(o.size);
             }
             if (full > owning) {
                 set_instance_attributes(static_cast<size_t>(owning));
                 glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(d.items), full - owning);
                 ++draws;
+                pace(uint64_t{d.items} * static_cast<uint64_t>(full - owning));
             }
             if (full < count) glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, set_items);
             for (GLsizei first = full; first < count;) {
@@ -292,6 +306,7 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
                                         reinterpret_cast<const void*>(uintptr_t{vs.offsets[static_cast<size_t>(set)]} * sizeof(uint16_t)), last - first);
                 ++draws;
                 spheres += static_cast<uint64_t>(set_size) * static_cast<uint64_t>(last - first);
+                pace(static_cast<uint64_t>(set_size) * static_cast<uint64_t>(last - first));
                 first = last;
             }
             // Quads for the spheres too large for a sprite: the big ones with
