@@ -562,7 +562,7 @@ void Viewer::draw_overlay() {
                                 ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
     if (ImGui::Begin("##frame time", nullptr, fl)) {
         ImGui::Text("%.0f ms (frame layer %.1f ms), %s spheres, %s", frame_ms_, build_ms_, app::with_commas(spheres_).c_str(),
-                    frame_full_ ? "full quality"
+                    frame_full_ || motion_.full_quality() ? "full quality"
                                 : fmt::format("moving: {}x{}, no SSAO", renderer_ ? renderer_->width() : 0, renderer_ ? renderer_->height() : 0).c_str());
         std::vector<float> t(frame_times_.begin(), frame_times_.end());
         ImGui::PlotLines("##times", t.data(), static_cast<int>(t.size()), 0, nullptr, 0, FLT_MAX, {260, 36});

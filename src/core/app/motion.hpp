@@ -5,7 +5,9 @@
 // from the coarse table; past the smallest size, still over the budget,
 // more of them: kMotionLodScales); then one full-quality frame: kSettleSeconds after
 // the last input (a wheel notch, a key or a move may be followed by more),
-// or at once when it let go of a drag. GL-free: the viewers draw what it says.
+// or at once when it let go of a drag. Where even the finest motion frame
+// is well under the budget (a GPU), the motion frames are full quality too
+// (kFullQualityStep). GL-free: the viewers draw what it says.
 #pragma once
 
 #include "core/frame/frame.hpp"
@@ -26,6 +28,12 @@ inline constexpr double kMotionNucleotideLodPx = 2;    // and those whose nucleo
 inline constexpr double kMotionLodScales[] = {1, 2, 4, 8};
 inline constexpr double kMotionCoarserAbove = 1.2;     // of the budget: the next motion frame coarser
 inline constexpr double kMotionFinerBelow = 0.45;      // of the budget: the next motion frame finer
+// The step before the first divisor: motion frames at full quality (SSAO,
+// every sphere). Left when one goes over the budget, and tried again only
+// after kFullQualityRetryFrames finer ones in a row under it, so that the
+// SSAO does not blink on and off from frame to frame.
+inline constexpr int kFullQualityStep = -1;
+inline constexpr int kFullQualityRetryFrames = 60;
 
 // Whether the next frame is still a motion frame for want of time since the
 // last input (since_input_s seconds ago); ended_motion: that input let go
@@ -41,8 +49,10 @@ public:
     frame::Viewport size(int w, int h, bool full) const;
     // The parameters of the next frame: a motion frame's have fewer spheres.
     scale::ScaleParams params(const scale::ScaleParams& p, bool full) const;
-    // Without SSAO (motion frames, or SSAO turned off).
+    // Without SSAO (motion frames below full quality, or SSAO turned off).
     static void drop_ssao(frame::Frame& f);
+    // Whether the next motion frame is drawn as a full frame would be.
+    bool full_quality() const { return step_ == kFullQualityStep; }
     // After a motion frame that cost ms: coarser over the budget, finer well
     // under it: over the divisors, then over the LOD scales.
     void adapt(double ms);
@@ -53,6 +63,7 @@ public:
 private:
     double budget_ms_;
     int step_ = kMotionStartStep;
+    int retry_in_ = 0;  // frames under the budget at step 0 before full quality is tried again
 };
 
 }  // namespace st::app

@@ -650,7 +650,7 @@ TEST(MotionQuality, MotionFramesAreSmallerAndLighterAndFollowTheBudget) {
     // Both viewers' policy: a full frame is the view's size and parameters;
     // a motion frame divides the size, draws far atoms as nucleotides and
     // far nucleotides coarse, and steps coarser over the budget, finer well
-    // under it, within the divisors.
+    // under it, within the divisors, and at the finest to full quality.
     app::MotionQuality m(100);
     EXPECT_EQ(m.step(), app::kMotionStartStep);
     const frame::Viewport full = m.size(1280, 720, true);
@@ -700,10 +700,31 @@ TEST(MotionQuality, MotionFramesAreSmallerAndLighterAndFollowTheBudget) {
     // Well under it: back the same way, the LODs first.
     m.adapt(10);
     EXPECT_EQ(m.params(p, false).atom_lod_px, app::kMotionAtomLodPx * app::kMotionLodScales[std::size(app::kMotionLodScales) - 2]);
-    for (int i = 0; i < 20; ++i) m.adapt(10);
-    EXPECT_EQ(m.step(), 0);
+    while (m.step() > 0) m.adapt(10);
+    EXPECT_FALSE(m.full_quality());
     EXPECT_EQ(m.params(p, false).atom_lod_px, app::kMotionAtomLodPx);
     EXPECT_EQ(m.size(1280, 720, false).width, 1280);
+    // Still well under it at the view's size (a GPU): the motion frames are
+    // full frames, every sphere and SSAO ...
+    m.adapt(10);
+    EXPECT_TRUE(m.full_quality());
+    EXPECT_EQ(m.step(), app::kFullQualityStep);
+    EXPECT_EQ(m.params(p, false).atom_lod_px, 0.5);
+    EXPECT_EQ(m.params(p, false).nucleotide_lod_px, 0);
+    EXPECT_EQ(m.size(1280, 720, false).width, 1280);
+    m.adapt(100);  // within the band: stays
+    EXPECT_TRUE(m.full_quality());
+    // ... until one goes over the budget; then full quality is tried again
+    // only after a run of frames under it, not the next frame (no blinking SSAO).
+    m.adapt(500);
+    EXPECT_FALSE(m.full_quality());
+    EXPECT_EQ(m.step(), 0);
+    for (int i = 0; i < app::kFullQualityRetryFrames; ++i) {
+        m.adapt(10);
+        EXPECT_FALSE(m.full_quality()) << "frame " << i;
+    }
+    m.adapt(10);
+    EXPECT_TRUE(m.full_quality());
     frame::Frame f;
     f.layers.resize(2);
     for (auto& l : f.layers) l.ao.enabled = true;
