@@ -14,17 +14,21 @@ export LP_NUM_THREADS=${LP_NUM_THREADS:-2}
 . "$(dirname "$0")/../scripts/xvfb.sh"
 start_xvfb
 script=$out/fps.txt
+points="0 1 2 3 4 5 6 7"
+[ "${TRANSITIONS:-1}" = 0 ] || points="$points 0.5 1.5 2.5 3.5 4.5 5.5 6.5"
 {
   echo "wait-idle"
-  for level in 0 1 2 3 4 5 6 7; do
-    echo "key $level"; echo "wait-idle"; echo "mark"
+  for level in $points; do
+    echo "key ${level%.5}"; echo "wait-idle"
+    [ "$level" != "${level%.5}" ] && { echo "wheel 5"; echo "wait-idle"; }
+    echo "mark"
     echo "drag left 400 360 880 360 40"
     echo "wait-idle"; echo "frame-times $out/level_$level.json"
   done
 } >"$script"
 "$bin" view "$@" --focus chr7 --size 1280x720 --script "$script" >"$out/log.txt" 2>&1
 printf "| level | motion frames | median draw (ms) | median interval (ms) | frames/s | motion resolution | last input -> full frame (ms) | -> last frame (ms) |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n"
-for level in 0 1 2 3 4 5 6 7; do
+for level in $points; do
   jq -r --arg l "$level" '
     ([.[] | select(.full | not)] ) as $m |
     ($m | map(.ms) | sort) as $t |
