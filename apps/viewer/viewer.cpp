@@ -303,7 +303,7 @@ void Viewer::render_view(bool full) {
                                      synth::can_fill(*genome_) ? "; generated detail is off (--no-generate)" : "")
                        : "";
     const auto t1 = Clock::now();
-    if (!full && !motion_.full_quality()) app::MotionQuality::drop_ssao(frame_);
+    if (motion_.drops_ssao(full)) app::MotionQuality::drop_ssao(frame_);
     const auto stats = renderer_->draw(frame_);
     glFinish();  // the frame time is the frame's, not the next swap's
     const auto t2 = Clock::now();

@@ -212,7 +212,7 @@ void WebApp::render_view(bool full) {
                                      level_name(genome_->finest()))
                        : "";
     build_ms_ = ms_since(t0);
-    if ((!full && !motion_.full_quality()) || ssao_ == 0) app::MotionQuality::drop_ssao(frame_);
+    if (motion_.drops_ssao(full) || ssao_ == 0) app::MotionQuality::drop_ssao(frame_);
     const auto stats = renderer_->draw(frame_);
     glFinish();
     frame_ms_ = ms_since(t0);

@@ -305,8 +305,9 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
                 glDrawElementsInstanced(GL_POINTS, set_size, GL_UNSIGNED_SHORT,
                                         reinterpret_cast<const void*>(uintptr_t{vs.offsets[static_cast<size_t>(set)]} * sizeof(uint16_t)), last - first);
                 ++draws;
-                spheres += static_cast<uint64_t>(set_size) * static_cast<uint64_t>(last - first);
-                pace(static_cast<uint64_t>(set_size) * static_cast<uint64_t>(last - first));
+                const uint64_t drawn = static_cast<uint64_t>(set_size) * static_cast<uint64_t>(last - first);
+                spheres += drawn;
+                pace(drawn);
                 first = last;
             }
             // Quads for the spheres too large for a sprite: the big ones with

@@ -36,11 +36,10 @@ void MotionQuality::adapt(double ms) {
     if (ms > budget_ms_ * kMotionCoarserAbove && step_ < kLastStep) {
         if (full_quality()) retry_in_ = kFullQualityRetryFrames;
         ++step_;
-    } else if (ms < budget_ms_ * kMotionFinerBelow && step_ > 0) {
-        --step_;
-    } else if (ms < budget_ms_ * kMotionFinerBelow && step_ == 0) {
-        if (retry_in_ > 0) --retry_in_;
-        else step_ = kFullQualityStep;
+    } else if (ms < budget_ms_ * kMotionFinerBelow) {
+        if (step_ > 0) --step_;
+        else if (step_ == 0 && retry_in_ > 0) --retry_in_;
+        else if (step_ == 0) step_ = kFullQualityStep;
     }
 }
 

@@ -53,6 +53,8 @@ public:
     static void drop_ssao(frame::Frame& f);
     // Whether the next motion frame is drawn as a full frame would be.
     bool full_quality() const { return step_ == kFullQualityStep; }
+    // Whether the next frame (full or not) is drawn without SSAO.
+    bool drops_ssao(bool full) const { return !full && !full_quality(); }
     // After a motion frame that cost ms: coarser over the budget, finer well
     // under it: over the divisors, then over the LOD scales.
     void adapt(double ms);
