@@ -292,6 +292,10 @@ bool Viewer::idle() const {
 }
 
 void Viewer::render_view(bool full) {
+    // A motion frame at full quality is the full frame of its camera: none
+    // is drawn again when the camera comes to rest.
+    const bool motion = !full;
+    full = motion_.draws_full(full);
     const frame::Viewport size = motion_.size(fb_w_, fb_h_, full);
     const int w = size.width, h = size.height;
     renderer_->resize(size);
@@ -314,16 +318,17 @@ void Viewer::render_view(bool full) {
     spheres_ = stats.spheres;
     if (profile_)  // ST_RENDER_PROFILE=1, as for render: each frame's passes
         spdlog::info("{} frame {}x{}: frame layer {:.1f} ms, spheres {:.1f} ms, SSAO {:.1f} ms, composite and outline {:.1f} ms, rest {:.1f} ms",
-                     full ? "full" : "motion", w, h, build_ms_, stats.pass_ms[render::kPassSpheres], stats.pass_ms[render::kPassSsao],
+                     motion ? (full ? "motion (full quality)" : "motion") : "full", w, h, build_ms_, stats.pass_ms[render::kPassSpheres], stats.pass_ms[render::kPassSsao],
                      stats.pass_ms[render::kPassComposite], stats.pass_ms[render::kPassOther]);
     have_frame_ = true;
+    const bool was_full = frame_full_;
     frame_full_ = full;
     dirty_ = false;
     scale_history_.push_back(p.scale);
     frames_.push_back({std::chrono::duration<double>(t2 - started_).count(), frame_ms_, std::chrono::duration<double>(t2 - last_input_).count(),
-                       full, w, h});
-    if (full) {
-        hover_.moved();  // what is under the cursor may have changed (only full frames: no ping-pong with motion frames)
+                       full, motion, false, w, h});
+    if (full) hover_.moved();  // what is under the cursor may have changed (only full frames: no ping-pong with coarser motion frames)
+    if (full && (!motion || !was_full)) {
 #if defined(__GLIBC__)
         // The motion frames' render targets change size with the budget: hand
         // the freed memory back once the view has settled (glibc keeps it).
@@ -337,7 +342,7 @@ void Viewer::note_recomposite() {
     frame_times_.push_back(frame_ms_);
     if (frame_times_.size() > kFrameTimesKept) frame_times_.pop_front();
     frames_.push_back({std::chrono::duration<double>(now - started_).count(), frame_ms_, std::chrono::duration<double>(now - last_input_).count(),
-                       frame_full_, renderer_->width(), renderer_->height()});
+                       frame_full_, false, true, renderer_->width(), renderer_->height()});
 }
 
 frame::PickResult Viewer::pick_at(double x, double y) {
@@ -359,11 +364,12 @@ void Viewer::update_hover() {
         rehighlight();
 }
 
-// A new highlight: while the view moves (or a frame is due) the next frame
-// has it; on a still view the last frame is shaded again with it (no new
-// geometry: SSAO and the composite, tens of ms at any level).
+// A new highlight: where a frame is due (the view moved, or the last frame
+// was a coarser motion frame) that frame has it; else the last frame is
+// shaded again with it (no new geometry: SSAO and the composite, tens of ms
+// at any level), also between full-quality motion frames.
 void Viewer::rehighlight() {
-    if (moving() || dirty_ || !have_frame_ || !frame_full_) {
+    if (dirty_ || !have_frame_ || !frame_full_) {
         dirty_ = true;
         return;
     }
@@ -403,7 +409,9 @@ void Viewer::on_button(int button, int action, int) {
         if (auto a = input_->release(b, x, y, *genome_, params_)) handle(*a);
         released_at_ = last_input_;  // the drag is over: the full frame need not wait
     }
-    dirty_ = true;
+    // No new frame for the button itself: a click's action asks for one
+    // (handle), and a drag's last motion frame, if coarser, is followed by
+    // a full one (the loop); a full-quality one is that frame already.
 }
 
 void Viewer::on_scroll(double, double dy) {
@@ -762,7 +770,7 @@ void Viewer::step_script() {
             case Op::FrameTimes: {
                 nlohmann::json j = nlohmann::json::array();
                 for (const auto& f : frames_)
-                    j.push_back({{"at_s", f.at_s}, {"ms", f.ms}, {"since_input_s", f.since_input_s}, {"full", f.full}, {"width", f.width}, {"height", f.height}});
+                    j.push_back({{"at_s", f.at_s}, {"ms", f.ms}, {"since_input_s", f.since_input_s}, {"full", f.full}, {"motion", f.motion}, {"recomposite", f.recomposite}, {"width", f.width}, {"height", f.height}});
                 try {
                     io::AtomicFile out(s.text);
                     out.write(j.dump() + "\n");

@@ -188,7 +188,9 @@ private:
     std::vector<double> scale_history_;
     struct FrameRecord {
         double at_s, ms, since_input_s;  // when it ended (since the start), how long it took, how long after the last input it ended
-        bool full;
+        bool full;    // full quality (SSAO, every sphere, the window's size)
+        bool motion;  // drawn while the camera moved (full too where MotionQuality::full_quality)
+        bool recomposite;  // the last frame shaded again (a new highlight)
         int width, height;
     };
     std::vector<FrameRecord> frames_;  // since the last mark

@@ -202,6 +202,10 @@ void WebApp::adapt_motion(Clock::time_point now) {
 }
 
 void WebApp::render_view(bool full) {
+    // A motion frame at full quality is the full frame of its camera: none
+    // is drawn again when the camera comes to rest.
+    const bool motion = !full;
+    full = motion_.draws_full(full);
     const frame::Viewport size = motion_.size(width_, height_, full);
     const int w = size.width, h = size.height;
     renderer_->resize(size);
@@ -216,7 +220,8 @@ void WebApp::render_view(bool full) {
     const auto stats = renderer_->draw(frame_);
     glFinish();
     frame_ms_ = ms_since(t0);
-    if (full) full_ms_ = frame_ms_, last_motion_ = {};
+    if (full) full_ms_ = frame_ms_;
+    if (!motion) last_motion_ = {};
     spheres_ = stats.spheres;
     frame_w_ = w;
     frame_h_ = h;
@@ -224,7 +229,7 @@ void WebApp::render_view(bool full) {
     have_frame_ = true;
     frame_full_ = full;
     dirty_ = false;
-    if (full) hover_.moved();
+    if (full) hover_.moved();  // only full frames: no ping-pong with coarser motion frames
     scale_history_.push_back(p.scale);
 }
 
@@ -251,11 +256,12 @@ void WebApp::update_hover() {
         rehighlight();
 }
 
-// A new highlight: while the view moves (or a frame is due) the next frame
-// has it; on a still view the last frame is shaded again with it (no new
-// geometry: SSAO and the composite, tens of ms at any level).
+// A new highlight: where a frame is due (the view moved, or the last frame
+// was a coarser motion frame) that frame has it; else the last frame is
+// shaded again with it (no new geometry: SSAO and the composite, tens of ms
+// at any level), also between full-quality motion frames.
 void WebApp::rehighlight() {
-    if (moving() || dirty_ || !have_frame_ || !frame_full_) {
+    if (dirty_ || !have_frame_ || !frame_full_) {
         dirty_ = true;
         return;
     }

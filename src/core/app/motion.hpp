@@ -55,6 +55,9 @@ public:
     bool full_quality() const { return step_ == kFullQualityStep; }
     // Whether the next frame (full or not) is drawn without SSAO.
     bool drops_ssao(bool full) const { return !full && !full_quality(); }
+    // Whether the next frame is a full frame: asked for, or a motion frame at
+    // full quality, after which none is due when the camera comes to rest.
+    bool draws_full(bool full) const { return full || full_quality(); }
     // After a motion frame that cost ms: coarser over the budget, finer well
     // under it: over the divisors, then over the LOD scales.
     void adapt(double ms);

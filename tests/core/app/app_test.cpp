@@ -706,9 +706,12 @@ TEST(MotionQuality, MotionFramesAreSmallerAndLighterAndFollowTheBudget) {
     EXPECT_EQ(m.size(1280, 720, false).width, 1280);
     // Still well under it at the view's size (a GPU): the motion frames are
     // full frames, every sphere and SSAO ...
+    EXPECT_FALSE(m.draws_full(false));
+    EXPECT_TRUE(m.draws_full(true));
     m.adapt(10);
     EXPECT_TRUE(m.full_quality());
     EXPECT_EQ(m.step(), app::kFullQualityStep);
+    EXPECT_TRUE(m.draws_full(false)) << "a full-quality motion frame is the full frame: none is drawn again at rest";
     EXPECT_EQ(m.params(p, false).atom_lod_px, 0.5);
     EXPECT_EQ(m.params(p, false).nucleotide_lod_px, 0);
     EXPECT_EQ(m.size(1280, 720, false).width, 1280);
