@@ -406,12 +406,15 @@ void Viewer::on_button(int button, int action, int) {
     if (action == GLFW_PRESS) {
         input_->press(b, x, y);
     } else {
+        const bool ends_pan = input_->dragging() && b != app::Button::Left;  // the focus follows the view (Navigator::end_pan)
         if (auto a = input_->release(b, x, y, *genome_, params_)) handle(*a);
         released_at_ = last_input_;  // the drag is over: the full frame need not wait
+        if (ends_pan) dirty_ = true;
     }
     // No new frame for the button itself: a click's action asks for one
-    // (handle), and a drag's last motion frame, if coarser, is followed by
-    // a full one (the loop); a full-quality one is that frame already.
+    // (handle), a pan's end for its new focus, and a drag's last motion
+    // frame, if coarser, is followed by a full one (the loop); a
+    // full-quality one is that frame already.
 }
 
 void Viewer::on_scroll(double, double dy) {
