@@ -296,7 +296,7 @@ void WebApp::mouse_button(int button, bool down, double x, double y) {
     last_input_ = Clock::now();  // no new frame for the button itself (as the desktop viewer)
     if (down) input_->press(b, x, y);
     else {
-        const bool ends_pan = input_->dragging() && b != app::Button::Left;  // the focus follows the view (Navigator::end_pan)
+        const bool ends_pan = input_->ends_pan(b);
         if (auto a = input_->release(b, x, y, *genome_, params_)) handle(*a);
         released_at_ = last_input_;  // the drag is over: the full frame need not wait
         if (ends_pan) dirty_ = true;

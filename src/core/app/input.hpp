@@ -48,6 +48,9 @@ public:
     std::optional<AppAction> key(const KeyEvent& k);
 
     bool dragging() const { return down_.has_value() && dragged_; }
+    // Whether releasing b now ends a pan, after which the focus follows the
+    // view (Navigator::end_pan): the viewer has a new frame to draw.
+    bool ends_pan(Button b) const { return dragging() && down_->button == b && b != Button::Left; }
     double cursor_x() const { return x_; }
     double cursor_y() const { return y_; }
 

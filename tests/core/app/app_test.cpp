@@ -403,9 +403,14 @@ TEST(Input, PressAndReleaseIsAClickADragOrbitsOrPans) {
     EXPECT_LT(nav.azimuth_deg(), -29.9);  // 100 px at 0.3 degrees each, more where the line of sight is steep
     EXPECT_GT(nav.azimuth_deg(), -120.1);
     const uint32_t before = nav.focus().element;
+    EXPECT_FALSE(in.ends_pan(app::Button::Left));  // an orbit
     in.press(app::Button::Right, 200, 200);
+    EXPECT_FALSE(in.ends_pan(app::Button::Right));  // no drag yet
     for (int i = 1; i <= 10; ++i) in.move(200 + 15 * i, 200, 400);
+    EXPECT_TRUE(in.ends_pan(app::Button::Right));
+    EXPECT_FALSE(in.ends_pan(app::Button::Middle));
     in.release(app::Button::Right, 350, 200, g, p);
+    EXPECT_FALSE(in.ends_pan(app::Button::Right));
     EXPECT_NE(nav.focus().element, before);
     in.key({app::Key::Digit, 5});
     run(nav, 2);
