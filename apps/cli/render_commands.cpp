@@ -81,6 +81,7 @@ void add_plan(CLI::App& app, Action& action) {
 struct RepeatTimes {
     std::vector<double> frame_ms, build_ms;
     std::vector<std::array<double, render::kPassCount>> pass_ms;
+    int64_t fragments = -1, primitives = -1;  // of the last profiled frame (render::FrameStats)
 };
 
 double median(std::vector<double> v) {
@@ -109,6 +110,8 @@ RepeatTimes time_frames(Scene& scene, const plan::RenderPlan& p, const scale::Sc
         std::array<double, render::kPassCount> row{};
         std::copy(std::begin(stats.pass_ms), std::end(stats.pass_ms), row.begin());
         t.pass_ms.push_back(row);
+        t.fragments = stats.fragments;
+        t.primitives = stats.primitives;
     }
     scene.renderer().set_profiling(false);
     return t;
@@ -141,6 +144,7 @@ void print_times(const RepeatTimes& t, const plan::RenderPlan& p, int w, int h, 
             j["passes"][render::kPassNames[k]] = {{"median_ms", pass[static_cast<size_t>(k)]},
                                        {"share", pass_sum > 0 ? pass[static_cast<size_t>(k)] / pass_sum : 0}};
         }
+        if (t.fragments >= 0) j["sphere_passes"] = {{"fragments", t.fragments}, {"primitives", t.primitives}};
         std::cout << j.dump(2) << "\n";
         return;
     }
@@ -150,6 +154,12 @@ void print_times(const RepeatTimes& t, const plan::RenderPlan& p, int w, int h, 
     for (int k = 0; k < render::kPassCount; ++k)
         std::cout << fmt::format("  {:<10} {:7.1f} ms  {:5.1f}%\n", render::kPassNames[k], pass[static_cast<size_t>(k)],
                                  pass_sum > 0 ? 100 * pass[static_cast<size_t>(k)] / pass_sum : 0.0);
+    // What the sphere passes cost in work, where the GL counts it: the
+    // fragments shaded per pixel of the image (overdraw) tell a culling
+    // change's effect apart from the machine's noise.
+    if (t.fragments >= 0)
+        std::cout << fmt::format("  sphere passes: {} fragments shaded ({:.1f} per pixel), {} primitives after clipping\n", t.fragments,
+                                 static_cast<double>(t.fragments) / (static_cast<double>(w) * h), t.primitives);
 }
 
 void add_render(CLI::App& app, Action& action) {

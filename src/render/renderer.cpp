@@ -62,12 +62,44 @@ struct Renderer::Impl {
     std::vector<uint8_t> row;  // scratch for flipping the read-back
     bool profile = false;
     std::chrono::steady_clock::time_point t0;
+    // The sphere passes' pipeline statistics (FrameStats::fragments), counted while profiling.
+    bool counters = false;
+    GLuint queries[2] = {0, 0};
 
     Impl(const GlContext& c, frame::Viewport v)
         : ctx(c), spheres(c.api()), templates(c.api()), pyramid(c.api()), ssao(c.api()), composite(c.api()) {
         check_viewport(v);
         targets.emplace(v.width, v.height);
+#ifndef __EMSCRIPTEN__
+        counters = c.api() == GlApi::Desktop33 && epoxy_has_gl_extension("GL_ARB_pipeline_statistics_query");
+        if (counters) glGenQueries(2, queries);
+#endif
         check_gl("renderer setup");
+    }
+    ~Impl() {
+        if (counters) glDeleteQueries(2, queries);
+    }
+
+    void begin_counting() {
+#ifndef __EMSCRIPTEN__
+        if (!profile || !counters) return;
+        glBeginQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB, queries[0]);
+        glBeginQuery(GL_CLIPPING_OUTPUT_PRIMITIVES_ARB, queries[1]);
+#endif
+    }
+    void end_counting(FrameStats& s) {
+#ifndef __EMSCRIPTEN__
+        if (!profile || !counters) return;
+        glEndQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB);
+        glEndQuery(GL_CLIPPING_OUTPUT_PRIMITIVES_ARB);
+        GLuint64 fragments = 0, primitives = 0;
+        glGetQueryObjectui64v(queries[0], GL_QUERY_RESULT, &fragments);
+        glGetQueryObjectui64v(queries[1], GL_QUERY_RESULT, &primitives);
+        s.fragments = std::max<int64_t>(s.fragments, 0) + static_cast<int64_t>(fragments);
+        s.primitives = std::max<int64_t>(s.primitives, 0) + static_cast<int64_t>(primitives);
+#else
+        (void)s;
+#endif
     }
 
     void mark(FrameStats& s, Pass pass) {
@@ -117,6 +149,7 @@ struct Renderer::Impl {
         // construction, and llvmpipe clips every triangle against a scissor
         // (the chromosome level was 15% slower with it).
         glDisable(GL_SCISSOR_TEST);
+        begin_counting();
         stats.spheres += spheres.draw(f.view, l, f.theme, gpu, stats.draws);
         // The template pass's occlusion phases: the pyramid of this layer's
         // depth so far, then its own framebuffer and viewport again.
@@ -129,6 +162,7 @@ struct Renderer::Impl {
             glViewport(0, 0, targets->width(), targets->height());
         };
         stats.spheres += templates.draw(f.view, l, f.theme, gpu, stats.draws, &occlusion);
+        end_counting(stats);
         mark(stats, kPassSpheres);
         shade_layer(f, li, stats);
     }

@@ -30,6 +30,12 @@ struct FrameStats {
     int layers = 0;
     int draws = 0;         // instanced draw calls
     double pass_ms[kPassCount] = {};  // per Pass, ms (only with profiling on)
+    // With profiling on, where the GL counts them (GL_ARB_pipeline_statistics_query,
+    // desktop GL): the sphere passes' fragment shader invocations (every pixel
+    // of every sprite or quad, and the occlusion pyramid's few) and primitives
+    // left after clipping (the spheres not left out by the vertex stage); -1 otherwise.
+    int64_t fragments = -1;
+    int64_t primitives = -1;
 };
 
 struct GpuStats {

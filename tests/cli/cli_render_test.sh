@@ -49,6 +49,7 @@ check repeat-json 0 "$bin" render --preset mini --scale chromosome --size 160x90
 expect_eq repeat-frames "$(jq '.frames' "$tmp/out")" 3
 expect_eq repeat-order "$(jq '.min_ms <= .median_ms and .median_ms <= .max_ms and .min_ms > 0' "$tmp/out")" true
 expect_eq repeat-shares "$(jq '[.passes[].share] | add | . > 0.99 and . < 1.01' "$tmp/out")" true
+expect_eq repeat-fragments "$(jq '.sphere_passes.fragments > 0 and .sphere_passes.primitives > 0' "$tmp/out")" true
 check repeat-text 0 "$bin" render --preset mini --scale 0 --size 160x90 --repeat 2
 expect_text repeat-text-median "$tmp/out" "median"
 check repeat-json-needs-repeat 2 "$bin" render --preset mini --size 160x90 --json -o "$tmp/x.png"

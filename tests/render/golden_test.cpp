@@ -244,6 +244,32 @@ TEST(GlRender, CostFollowsTheScreenNotTheGenome) {
     EXPECT_LT(stats.spheres, human().levels[3].size() / 50);
 }
 
+TEST(GlRender, ProfilingCountsTheSpherePassesWork) {
+    // The fragments shaded and the primitives left after clipping, counted
+    // only while profiling, and only where the GL has pipeline statistics
+    // (desktop GL with GL_ARB_pipeline_statistics_query; llvmpipe has them).
+    scale::ScaleParams p;
+    const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
+    const auto plan = plan::build_plan(human(), 7.0, 0, focus, p);
+    EXPECT_EQ(draw(plan, p).fragments, -1);
+    renderer().set_profiling(true);
+    const auto stats = draw(plan, p);
+    renderer().set_profiling(false);
+    const render::Image img = renderer().read_image();
+    if (!epoxy_has_gl_extension("GL_ARB_pipeline_statistics_query")) {
+        EXPECT_EQ(stats.fragments, -1) << renderer().gl_description();
+        return;
+    }
+    long long covered = 0;
+    for (size_t i = 3; i < img.rgba.size(); i += 4) covered += img.rgba[i - 3] < 250 || img.rgba[i - 2] < 250 || img.rgba[i - 1] < 250;
+    // Every pixel the atoms cover was shaded at least once; the vertex stage
+    // leaves out some spheres (occlusion, off screen), never adds any.
+    EXPECT_GE(stats.fragments, covered);
+    EXPECT_GT(covered, kW * kH / 2);
+    EXPECT_GT(stats.primitives, 0);
+    EXPECT_LE(static_cast<uint64_t>(stats.primitives), 2 * stats.spheres);
+}
+
 TEST(GlRender, AtomsLevelDrawsOnlyTheNucleosomesInView) {
     scale::ScaleParams p;
     const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
