@@ -505,12 +505,14 @@ TEST(GlRender, ScissorAndOcclusionCullingChangeNothingDrawnOrPicked) {
     // more of the screen reports no stale ids outside its rectangles.
     scale::ScaleParams p;
     const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
-    size_t culled = 0, bounded = 0;
+    size_t culled = 0, bounded = 0, hidden = 0;
     for (double s : {0.0, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 7.0}) {
         SCOPED_TRACE(s);
         const frame::Frame f = frame::build_frame(human(), plan::build_plan(human(), s, 0, focus, p), p, gl().assets, {kW, kH}, gl().cache);
-        // The same draws with every sprite-sized sphere back (a hidden one is
-        // drawn as the sprite it would have been), on the whole viewport.
+        // The same draws with every sphere back, on the whole viewport: the
+        // kept sprites as they were (a sprite and a quad may round an edge
+        // pixel apart), every other sphere as a quad (the large ones kept,
+        // and every hidden one, which then must show nowhere).
         frame::Frame whole = f;
         for (auto& l : whole.layers) {
             if (l.screen && l.screen->area() < static_cast<long long>(kW) * kH) ++bounded;
@@ -518,12 +520,13 @@ TEST(GlRender, ScissorAndOcclusionCullingChangeNothingDrawnOrPicked) {
             for (auto& d : l.spheres) {
                 if (!d.occlusion_culled) continue;
                 ++culled;
-                std::vector<uint32_t> all;
+                std::vector<uint32_t> rest;
                 for (const Range& r : d.runs)
                     for (uint32_t i = r.begin; i < r.end; ++i)
-                        if (!std::binary_search(d.visible_large.begin(), d.visible_large.end(), i - d.block->range.begin))
-                            all.push_back(i - d.block->range.begin);
-                d.visible = std::move(all);
+                        if (!std::binary_search(d.visible.begin(), d.visible.end(), i - d.block->range.begin))
+                            rest.push_back(i - d.block->range.begin);
+                hidden += rest.size() - d.visible_large.size();
+                d.visible_large = std::move(rest);
             }
         }
         const Drawn expected = draw_and_read(whole, 6);
@@ -531,6 +534,7 @@ TEST(GlRender, ScissorAndOcclusionCullingChangeNothingDrawnOrPicked) {
     }
     EXPECT_GT(bounded, 0u) << "some layer covers less than the viewport";
     EXPECT_GT(culled, 0u) << "some draw of the journey is occlusion-culled at 320x180";
+    EXPECT_GT(hidden, 0u) << "some sphere is left out as hidden (drawn back here as a quad)";
 }
 
 TEST(GlRender, OcclusionPhasesChangeNothingDrawnOrPicked) {

@@ -172,11 +172,11 @@ struct SphereDraw {
     bool fade_by_parent = false;  // the end fade counts parents (linker DNA: the strand's nucleosomes)
     bool by_base = false;     // nucleotide colouring reads the base code in SphereInstance::colour
     // After occlusion culling (occlusion.hpp), the runs are replaced by two
-    // lists of block indices (ascending): `visible`, the spheres not hidden
-    // behind others, each certain to be a point sprite of at most
-    // occlusion_max_px, and `visible_large`, the spheres too large (or at
-    // the viewport's edge) for that, kept. A renderer that can draw sprites
-    // that large draws these lists (else every run).
+    // lists of block indices (ascending) of the spheres not hidden behind
+    // others: `visible`, each certain to be a point sprite of at most
+    // occlusion_max_px, and `visible_large`, those too large (or at the
+    // viewport's edge) for that. A renderer that can draw sprites that
+    // large draws these lists (else every run).
     bool occlusion_culled = false;
     float occlusion_max_px = 0;
     std::vector<uint32_t> visible, visible_large;

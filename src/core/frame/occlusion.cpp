@@ -263,8 +263,10 @@ OcclusionStats cull_occluded(const View& v, Layer& l, const OcclusionParams& p) 
         for (const Seen& x : seen) grid.occlude(x, y0, y1);
     });
     grid.finish();
-    // Sprite-sized spheres are tested; larger ones are kept (they are the
-    // nearest, and few) and drawn as quads.
+    // Every sphere is tested; those too large for a sprite are kept apart
+    // (drawn as quads). Large ones hidden are many where spheres are large
+    // and dense (at the chromosome-with-detail level a third of the spheres
+    // are left), and each costs thousands of fragments.
     enum Verdict : uint8_t { kHidden, kKeep, kLarge };
     std::vector<uint8_t> verdict(items.size());
     for_chunks(items.size(), threads, [&](size_t, size_t a, size_t b) {
@@ -272,8 +274,9 @@ OcclusionStats cull_occluded(const View& v, Layer& l, const OcclusionParams& p) 
             const Seen& x = seen[j];
             if (x.rect.empty() && !x.whole) verdict[j] = kHidden;  // off screen
             else if (x.no_pixel) verdict[j] = kHidden;             // between pixel centres
+            else if (grid.hidden(x)) verdict[j] = kHidden;
             else if (!items[j].sprite_run && !sprite_sized(x, gv, p.max_sphere_px * static_cast<float>(fine))) verdict[j] = kLarge;
-            else verdict[j] = grid.hidden(x) ? kHidden : kKeep;
+            else verdict[j] = kKeep;
         }
     });
     for (size_t k = 0; k < draws.size(); ++k) {

@@ -21,7 +21,7 @@ namespace st::frame {
 struct OcclusionParams {
     int cell_px = 2;               // side of a cell of the occlusion grid, pixels
     size_t max_spheres = 4000000;  // a layer with more is drawn whole (a bound on the frame layer's time, about 140 ns a sphere)
-    float max_sphere_px = 128;     // runs whose spheres may be larger on screen are drawn whole (quads); they still occlude
+    float max_sphere_px = 128;     // spheres larger on screen (or at the viewport's edge) go to SphereDraw::visible_large (quads)
     double min_overdraw = 3;       // silhouettes' area over the layer's screen area under which culling does not pay
     int min_grid_width_px = 640;   // a narrower frame is tested on a grid a whole multiple as fine (its pixels' sizes); 1280 cost the level 3 motion frame 2.5 ms for 5% fewer spheres
     // Threads: fewer spheres are culled on this one (starting a thread would
@@ -36,8 +36,8 @@ struct OcclusionStats {
     size_t tested = 0, hidden = 0;
 };
 
-// Fills SphereDraw::visible (and occlusion_culled) for the small spheres
-// of the layer's runs (under max_sphere_px) when the layer is dense enough.
+// Fills SphereDraw::visible and visible_large (and occlusion_culled) with
+// the layer's spheres not hidden, when the layer is dense enough.
 OcclusionStats cull_occluded(const View& v, Layer& l, const OcclusionParams& p = {});
 
 }  // namespace st::frame

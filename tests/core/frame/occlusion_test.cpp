@@ -152,19 +152,23 @@ TEST(Occlusion, OffAxisAndMixedRadiiStayConservative) {
     }
 }
 
-TEST(Occlusion, SparseOrLargeOrFadingDrawsAreLeftWhole) {
+TEST(Occlusion, SparseOrFadingDrawsAreLeftWholeAndLargeSpheresKeptApart) {
     const auto v = view_of(160, 90, 40, {0, 0, 0}, {0, 0, -1});
     auto sparse = layer_of(cloud(20, 5, 600, {0, 0, -2000}, 3, false));
     EXPECT_EQ(frame::cull_occluded(v, sparse).hidden, 0u);
     EXPECT_FALSE(sparse.spheres[0].occlusion_culled);
-    // Spheres too large for the sprites the culled draw is made of are kept (drawn as quads).
+    // Spheres too large for the sprites the culled draw is made of are
+    // tested too and kept apart (drawn as quads): none in `visible`, those
+    // not hidden in `visible_large`, among them every sphere a ray meets first.
     auto large = layer_of(cloud(3000, 50, 600, {0, 0, -2000}, 7, false));
     large.spheres[0].run_largest_px = {500};
     frame::OcclusionParams quads;
     quads.max_sphere_px = 4;
     const auto stats = frame::cull_occluded(v, large, quads);
-    EXPECT_EQ(stats.hidden, 0u);
+    EXPECT_GT(stats.hidden, 1000u);
     EXPECT_TRUE(large.spheres[0].visible.empty());
+    EXPECT_EQ(large.spheres[0].visible_large.size() + stats.hidden, 3000u);
+    expect_conservative(v, large);
     auto fading = layer_of(cloud(3000, 50, 600, {0, 0, -2000}, 7, false));
     fading.spheres[0].alpha = 0.5f;  // a screen door hides nothing
     EXPECT_EQ(frame::cull_occluded(v, fading).hidden, 0u);
