@@ -35,6 +35,7 @@
 #include "core/scale/semantic.hpp"
 #include "scene.hpp"
 #include "viewer_impl.hpp"
+#include "../common/hover_view.hpp"
 #include "core/frame/colours.hpp"
 #include "core/io/directory_store.hpp"
 
@@ -346,39 +347,24 @@ void Viewer::note_recomposite() {
 }
 
 frame::PickResult Viewer::pick_at(double x, double y) {
-    if (!have_frame_ || !renderer_ || win_w_ <= 0 || win_h_ <= 0) return {};
-    const double sx = static_cast<double>(renderer_->width()) / win_w_, sy = static_cast<double>(renderer_->height()) / win_h_;
-    const auto ids = renderer_->pixel_ids(static_cast<int>(x * sx), static_cast<int>(y * sy));
-    return frame::resolve_pick(*genome_, frame_, ids);
+    if (!have_frame_ || !renderer_) return {};
+    return apps::pick_at(*renderer_, *genome_, frame_, x, y, win_w_, win_h_);
 }
 
 void Viewer::update_hover() {
     const bool over_ui = ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse && !scripted_;
     const bool inside = cursor_x_ >= 0 && cursor_y_ >= 0 && cursor_x_ < win_w_ && cursor_y_ < win_h_;
-    if (over_ui || !inside || (input_ && input_->dragging())) {
-        if (hover_.clear()) dirty_ = true;
-        return;
-    }
-    if (hover_.update(*genome_, *nav_, [&] { return pick_at(cursor_x_, cursor_y_); }, genes_->fits(genome_->assembly) ? genes_ : nullptr,
-                      opt_.view.template_file.empty()))
+    const bool on_view = !over_ui && inside && !(input_ && input_->dragging());
+    if (apps::follow_cursor(hover_, on_view, dirty_, *genome_, *nav_, [&] { return pick_at(cursor_x_, cursor_y_); },
+                            genes_->fits(genome_->assembly) ? genes_ : nullptr, opt_.view.template_file.empty()))
         rehighlight();
 }
 
-// A new highlight: where a frame is due (the view moved, or the last frame
-// was a coarser motion frame) that frame has it; else the last frame is
-// shaded again with it (no new geometry: SSAO and the composite, tens of ms
-// at any level), also between full-quality motion frames.
 void Viewer::rehighlight() {
-    if (dirty_ || !have_frame_ || !frame_full_) {
-        dirty_ = true;
-        return;
+    if (const auto ms = apps::shade_highlight(renderer_.get(), frame_, dirty_, have_frame_, frame_full_, *genome_, *nav_, params_, hover_)) {
+        frame_ms_ = *ms;
+        note_recomposite();
     }
-    frame::set_highlight(frame_, nav_->hover_plan(*genome_, params_, hover_.target()));
-    const auto t0 = Clock::now();
-    renderer_->recomposite(frame_);
-    glFinish();
-    frame_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-    note_recomposite();
 }
 
 void Viewer::on_cursor(double x, double y) {

@@ -13,6 +13,7 @@
 #include "core/frame/colours.hpp"
 #include "core/frame/pick.hpp"
 #include "core/io/formats.hpp"
+#include "../common/hover_view.hpp"
 #include "core/molecule/template.hpp"
 #include "core/plan/plan.hpp"
 #include "core/scale/semantic.hpp"
@@ -239,38 +240,23 @@ void WebApp::note_recomposite() {
 }
 
 frame::PickResult WebApp::pick_at(double x, double y) {
-    if (!have_frame_ || !renderer_ || width_ <= 0 || height_ <= 0) return {};
-    const double sx = static_cast<double>(renderer_->width()) / width_, sy = static_cast<double>(renderer_->height()) / height_;
-    const auto ids = renderer_->pixel_ids(static_cast<int>(x * sx), static_cast<int>(y * sy));
-    return frame::resolve_pick(*genome_, frame_, ids);
+    if (!have_frame_ || !renderer_) return {};
+    return apps::pick_at(*renderer_, *genome_, frame_, x, y, width_, height_);
 }
 
 void WebApp::update_hover() {
     const bool inside = cursor_x_ >= 0 && cursor_y_ >= 0 && cursor_x_ < width_ && cursor_y_ < height_;
-    if (!inside || (input_ && input_->dragging())) {
-        if (hover_.clear()) dirty_ = true;
-        return;
-    }
-    if (hover_.update(*genome_, *nav_, [&] { return pick_at(cursor_x_, cursor_y_); }, genes_->fits(genome_->assembly) ? genes_ : nullptr,
-                      true))
+    const bool on_view = inside && !(input_ && input_->dragging());
+    if (apps::follow_cursor(hover_, on_view, dirty_, *genome_, *nav_, [&] { return pick_at(cursor_x_, cursor_y_); },
+                            genes_->fits(genome_->assembly) ? genes_ : nullptr, true))
         rehighlight();
 }
 
-// A new highlight: where a frame is due (the view moved, or the last frame
-// was a coarser motion frame) that frame has it; else the last frame is
-// shaded again with it (no new geometry: SSAO and the composite, tens of ms
-// at any level), also between full-quality motion frames.
 void WebApp::rehighlight() {
-    if (dirty_ || !have_frame_ || !frame_full_) {
-        dirty_ = true;
-        return;
+    if (const auto ms = apps::shade_highlight(renderer_.get(), frame_, dirty_, have_frame_, frame_full_, *genome_, *nav_, params_, hover_)) {
+        frame_ms_ = *ms;
+        note_recomposite();
     }
-    frame::set_highlight(frame_, nav_->hover_plan(*genome_, params_, hover_.target()));
-    const auto t0 = Clock::now();
-    renderer_->recomposite(frame_);
-    glFinish();
-    frame_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-    note_recomposite();
 }
 
 void WebApp::mouse_move(double x, double y) {
