@@ -71,9 +71,9 @@ uint64_t SpherePass::draw(const frame::View& v, const frame::Layer& l, const fra
         glBindBuffer(GL_ARRAY_BUFFER, vbo);
         glEnableVertexAttribArray(0);
         glEnableVertexAttribArray(1);
-        // Occlusion-culled: the small runs' spheres not hidden, as one draw of
-        // indexed points (gl_VertexID is the index, so ids and colours are
-        // the block's); the large runs as usual.
+        // Occlusion-culled: the sprite-sized spheres not hidden, as one draw
+        // of indexed points (gl_VertexID is the index, so ids and colours are
+        // the block's); the larger ones not hidden as quads, below.
         const bool culled = d.occlusion_culled && point_limit_px_ > 0 && d.occlusion_max_px <= point_limit_px_;
         const bool mix = l.colour_mix > 0;
         if (culled && !d.visible.empty()) {
