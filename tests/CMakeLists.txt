@@ -17,6 +17,7 @@ add_executable(st_tests
   core/frame/frame_test.cpp
   core/frame/occlusion_test.cpp
   core/frame/view_sets_test.cpp
+  core/frame/mask_cull_test.cpp
   core/frame/seen_now_test.cpp
   core/plot/colour_map_test.cpp
   core/plot/text_test.cpp

@@ -156,6 +156,7 @@ add_library(st_frame STATIC
   frame/caption.cpp
   frame/colours.cpp
   frame/culler.cpp
+  frame/mask_cull.cpp
   frame/occlusion.cpp
   frame/view_sets.cpp
   frame/seen_now.cpp

@@ -17,6 +17,7 @@
 #include "render/sphere_pass.hpp"
 #include "render/targets.hpp"
 #include "render/template_pass.hpp"
+#include "core/frame/mask_cull.hpp"
 
 namespace st::render {
 namespace {
@@ -58,6 +59,7 @@ struct Renderer::Impl {
     ScreenTriangle screen;
     GpuCache gpu;
     size_t last_layers = 0;
+    std::vector<GLuint> mask_ids;  // shown_by_mask's read-back
     std::vector<GlRect> drawn;  // per layer of the last frame: where its G-buffer holds this frame's ids
     std::vector<uint8_t> row;  // scratch for flipping the read-back
     bool profile = false;
@@ -149,8 +151,18 @@ struct Renderer::Impl {
         // construction, and llvmpipe clips every triangle against a scissor
         // (the chromosome level was 15% slower with it).
         glDisable(GL_SCISSOR_TEST);
+        // A layer inside a whole mask: only the spheres whose nucleotide the
+        // mask layer shows (frame::keep_shown_by_mask).
+        std::optional<frame::Layer> inside_mask;
+        if (l.mask_cull && l.masked_by >= 0 && static_cast<size_t>(l.masked_by) < li) {
+            inside_mask = l;
+            for (frame::TemplateDraw& d : inside_mask->templates)
+                if (d.mask == frame::MaskId::Nucleotide) frame::keep_shown_by_mask(d, shown_by_mask(static_cast<size_t>(l.masked_by), frame::mask_id_count(d)));
+            glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
+        }
+        const frame::Layer& drawn_layer = inside_mask ? *inside_mask : l;
         begin_counting();
-        stats.spheres += spheres.draw(f.view, l, f.theme, gpu, stats.draws);
+        stats.spheres += spheres.draw(f.view, drawn_layer, f.theme, gpu, stats.draws);
         // The template pass's occlusion phases: the pyramid of this layer's
         // depth so far, then its own framebuffer and viewport again.
         TemplatePass::Occlusion occlusion;
@@ -161,10 +173,27 @@ struct Renderer::Impl {
             glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
             glViewport(0, 0, targets->width(), targets->height());
         };
-        stats.spheres += templates.draw(f.view, l, f.theme, gpu, stats.draws, &occlusion);
+        stats.spheres += templates.draw(f.view, drawn_layer, f.theme, gpu, stats.draws, &occlusion);
         end_counting(stats);
         mark(stats, kPassSpheres);
         shade_layer(f, li, stats);
+    }
+
+    // Which of the first `count` ids own a pixel of layer `mask_layer`
+    // (drawn this frame): its ids read back where it drew.
+    std::vector<uint8_t> shown_by_mask(size_t mask_layer, uint32_t count) {
+        std::vector<uint8_t> shown(count, 0);
+        const GlRect r = drawn[mask_layer];
+        if (r.w <= 0 || r.h <= 0) return shown;
+        mask_ids.resize(static_cast<size_t>(r.w) * static_cast<size_t>(r.h) * 4);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, targets->layer(mask_layer).fbo);
+        glReadBuffer(GL_COLOR_ATTACHMENT2);
+        // GLES 3.0 guarantees RGBA_INTEGER / UNSIGNED_INT read-back of integer targets.
+        glReadPixels(r.x, r.y, r.w, r.h, GL_RGBA_INTEGER, GL_UNSIGNED_INT, mask_ids.data());
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+        for (size_t p = 0; p < mask_ids.size(); p += 4)
+            if (mask_ids[p] < count) shown[mask_ids[p]] = 1;
+        return shown;
     }
 
     // SSAO and the composite of layer li from its G-buffer (drawn by

@@ -577,7 +577,9 @@ TEST(GlRender, ViewSetsLeaveTheTemplateLevelsPictureAsItWas) {
     uint64_t submitted_whole = 0, submitted_sets = 0;
     for (double s : {4.0, 5.5, 6.0, 6.55, 7.0}) {
         SCOPED_TRACE(s);
-        const frame::Frame f = frame::build_frame(human(), plan::build_plan(human(), s, 0, focus, p), p, gl().assets, {kW, kH}, gl().cache);
+        frame::Frame f = frame::build_frame(human(), plan::build_plan(human(), s, 0, focus, p), p, gl().assets, {kW, kH}, gl().cache);
+        // The view sets alone: no mask cull (its own test), which draws what the mask layer's ids say.
+        for (auto& l : f.layers) l.mask_cull = false;
         frame::Frame whole = f;
         for (auto& l : whole.layers)
             for (auto& d : l.templates)
@@ -644,6 +646,51 @@ TEST(GlRender, PerFrameListsLeaveTheNearestNucleosomesPictureAsItWas) {
     // 1.13 M spheres against 0.95 M when written, yet 10-16% faster).
     EXPECT_LT(submitted_at_7[0], submitted_at_7[1]);
     gl().context.make_current();
+}
+
+TEST(GlRender, AtomsInsideAWholeMaskAreDrawnOnlyForTheNucleotidesShown) {
+    // While the atoms fade in inside the nucleotides (the mask whole), the
+    // renderer reads back which nucleotides the mask layer shows and draws
+    // only their atoms (frame::Layer::mask_cull): far fewer spheres, the
+    // same picture but where a left-out atom stood in front of a shown
+    // nucleotide's own, whose pixel now shows (at most 1% of the pixels off
+    // by more than 32 of 255, and of the sampled pixels' shown ids; 0.1-0.5%
+    // at 1280x720 on the built-in genome when written).
+    scale::ScaleParams p;
+    const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
+    constexpr int kStep = 2;
+    // Per sampled pixel and layer: the id that shows (a masked layer's only where its mask id matches).
+    auto shown_ids = [](const frame::Frame& f, const Drawn& d) {
+        std::vector<uint32_t> out;
+        for (const frame::PixelIds& px : d.ids)
+            for (size_t li = 0; li < px.size(); ++li) {
+                const int m = f.layers[li].masked_by;
+                const bool shows = m < 0 || (static_cast<size_t>(m) < px.size() && px[static_cast<size_t>(m)][0] == px[li][1]);
+                out.push_back(shows ? px[li][0] : frame::kNoId);
+            }
+        return out;
+    };
+    for (double s : {5.4, 5.5, 5.6}) {
+        SCOPED_TRACE(s);
+        const frame::Frame f = frame::build_frame(human(), plan::build_plan(human(), s, 0, focus, p), p, gl().assets, {kW, kH}, gl().cache);
+        ASSERT_EQ(f.layers.size(), 2u);
+        ASSERT_TRUE(f.layers[1].mask_cull);
+        frame::Frame whole = f;
+        whole.layers[1].mask_cull = false;
+        const Drawn expected = draw_and_read(whole, kStep), got = draw_and_read(f, kStep);
+        constexpr int kOffBy = 32;
+        const auto [pixels, ids] = differing(got, expected, kOffBy);
+        const std::vector<uint32_t> a = shown_ids(f, got), b = shown_ids(whole, expected);
+        ASSERT_EQ(a.size(), b.size());
+        size_t shown_differ = 0;
+        for (size_t k = 0; k < a.size(); ++k) shown_differ += a[k] != b[k] ? 1 : 0;
+        std::printf("mask cull at %.2f: %zu pixels off by more than %d of %d, %zu of %zu shown ids differ; %llu spheres, %llu without\n", s,
+                    pixels, kOffBy, kW * kH, shown_differ, a.size(), static_cast<unsigned long long>(got.spheres),
+                    static_cast<unsigned long long>(expected.spheres));
+        EXPECT_LE(pixels, static_cast<size_t>(kW * kH / 100)) << "pixels differ";
+        EXPECT_LE(shown_differ, a.size() / 100) << "shown ids differ";
+        EXPECT_LT(static_cast<double>(got.spheres), 0.5 * static_cast<double>(expected.spheres));
+    }
 }
 
 TEST(GlRender, ANewHighlightShadedIntoTheLastFrameIsTheFrameDrawnWithIt) {

@@ -14,6 +14,7 @@
 
 #include "core/frame/colours.hpp"
 #include "core/frame/culler.hpp"
+#include "core/frame/mask_cull.hpp"
 #include "core/frame/occlusion.hpp"
 #include "core/frame/seen_now.hpp"
 #include "core/frame/view_sets.hpp"
@@ -716,6 +717,7 @@ Frame build_frame(const Genome& g, const plan::RenderPlan& plan, const scale::Sc
             add_sphere_layer(g, pl, colours, frustum, gk, cache, l, picks);
             cull_occluded(f.view, l);
         }
+        l.mask_cull = culls_by_mask(l);
         l.plan_layer = static_cast<int>(i);
         set_highlight_ids(l);
         index_of[i] = static_cast<int>(f.layers.size());

@@ -296,6 +296,10 @@ struct Layer {
     float flatten = 0;
     int masked_by = -1;         // index of an earlier layer; draw only over its matching ids
     float mask_strength = 1;    // 1: hidden where the mask fails; less: that much transparent there
+    // With the mask whole: the renderer draws only the spheres whose own
+    // nucleotide the mask layer shows this frame (mask_cull.hpp), the rest
+    // could show nowhere.
+    bool mask_cull = false;
     bool outline = false;
     Ao ao;
     // Where on screen the layer can draw anything: the union of its visible

@@ -125,6 +125,7 @@ std::string to_json(const Frame& f, const Genome& g) {
                                {"opacity", l.opacity},
                                {"flatten", l.flatten},
                                {"masked_by", l.masked_by},
+                               {"mask_cull", l.mask_cull},
                                {"outline", l.outline},
                                {"screen", l.screen ? json{l.screen->x0, l.screen->y0, l.screen->x1, l.screen->y1} : json(nullptr)},
                                {"ao", {{"enabled", l.ao.enabled}, {"radius_nm", l.ao.radius_nm}, {"divisor", l.ao.divisor},
