@@ -7,6 +7,7 @@
 #include <chrono>
 #include "render/gl.hpp"
 #include <fmt/format.h>
+#include <memory>
 #include <optional>
 
 #include "render/gl_util.hpp"
@@ -50,7 +51,11 @@ void check_viewport(frame::Viewport v) {
 
 struct Renderer::Impl {
     const GlContext& ctx;
-    std::optional<Targets> targets;
+    std::unique_ptr<Targets> targets;
+    // The targets of the last other size, the larger kept: a viewer's full-
+    // size frames after its smaller motion frames find theirs made (new
+    // targets cost their first frame ~15% on llvmpipe, docs/BENCHMARKS.md).
+    std::unique_ptr<Targets> spare;
     SpherePass spheres;
     TemplatePass templates;
     DepthPyramid pyramid;
@@ -71,7 +76,7 @@ struct Renderer::Impl {
     Impl(const GlContext& c, frame::Viewport v)
         : ctx(c), spheres(c.api()), templates(c.api()), pyramid(c.api()), ssao(c.api()), composite(c.api()) {
         check_viewport(v);
-        targets.emplace(v.width, v.height);
+        targets = std::make_unique<Targets>(v.width, v.height);
 #ifndef __EMSCRIPTEN__
         counters = c.api() == GlApi::Desktop33 && epoxy_has_gl_extension("GL_ARB_pipeline_statistics_query");
         if (counters) glGenQueries(2, queries);
@@ -242,9 +247,16 @@ GpuStats Renderer::gpu_stats() const { return {impl_->gpu.bytes(), impl_->gpu.en
 void Renderer::resize(frame::Viewport v) {
     check_viewport(v);
     if (v.width == width() && v.height == height()) return;
-    impl_->targets.reset();
-    impl_->targets.emplace(v.width, v.height);
-    impl_->last_layers = 0;
+    Impl& m = *impl_;
+    auto area = [](const Targets& t) { return static_cast<long long>(t.width()) * t.height(); };
+    if (m.spare && m.spare->width() == v.width && m.spare->height() == v.height) {
+        std::swap(m.targets, m.spare);
+    } else {
+        if (!m.spare || area(*m.targets) >= area(*m.spare)) m.spare = std::move(m.targets);
+        m.targets.reset();
+        m.targets = std::make_unique<Targets>(v.width, v.height);
+    }
+    m.last_layers = 0;
     impl_->drawn.clear();
 }
 

@@ -394,8 +394,10 @@ TEST(GlRender, ResizeMakesANewViewport) {
     const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
     const auto plan = plan::build_plan(human(), 1.0, 0, focus, p);
     frame::FrameCache cache;
-    r.draw(frame::build_frame(human(), plan, p, gl().assets, {64, 48}, cache));
-    EXPECT_EQ(r.read_image().width, 64);
+    const frame::Frame first = frame::build_frame(human(), plan, p, gl().assets, {64, 48}, cache);
+    r.draw(first);
+    const render::Image before = r.read_image();
+    EXPECT_EQ(before.width, 64);
     r.resize({90, 160});
     EXPECT_EQ(r.width(), 90);
     // A frame made for another viewport is refused.
@@ -407,6 +409,16 @@ TEST(GlRender, ResizeMakesANewViewport) {
     size_t coloured = 0;
     for (size_t i = 0; i < img.rgba.size(); i += 4) coloured += img.rgba[i] != 255 || img.rgba[i + 1] != 255;
     EXPECT_GT(coloured, img.rgba.size() / 4 / 10);  // the loci fill the tall view
+    // Back to the first size (its targets kept aside, Renderer::resize):
+    // the same picture as the first draw, nothing of the frame drawn in
+    // between (at another level, into those targets' layers too).
+    r.resize({64, 48});
+    r.draw(frame::build_frame(human(), plan::build_plan(human(), 5.5, 0, focus, p), p, gl().assets, {64, 48}, cache));
+    r.resize({90, 160});
+    r.resize({64, 48});
+    EXPECT_THROW(r.recomposite(first), std::exception) << "no G-buffers of the last frame at this size";
+    r.draw(first);
+    EXPECT_TRUE(r.read_image().rgba == before.rgba);
 }
 
 TEST(GlRender, GpuCopiesOfUnusedScopesAreFreed) {
