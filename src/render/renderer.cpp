@@ -161,8 +161,12 @@ struct Renderer::Impl {
         std::optional<frame::Layer> inside_mask;
         if (l.mask_cull && l.masked_by >= 0 && static_cast<size_t>(l.masked_by) < li) {
             inside_mask = l;
+            uint32_t ids = 0;  // one read-back for every draw of the layer: the widest id space of them
+            for (const frame::TemplateDraw& d : l.templates)
+                if (d.mask == frame::MaskId::Nucleotide) ids = std::max(ids, frame::mask_id_count(d));
+            const std::vector<uint8_t> shown = shown_by_mask(static_cast<size_t>(l.masked_by), ids);
             for (frame::TemplateDraw& d : inside_mask->templates)
-                if (d.mask == frame::MaskId::Nucleotide) frame::keep_shown_by_mask(d, shown_by_mask(static_cast<size_t>(l.masked_by), frame::mask_id_count(d)));
+                if (d.mask == frame::MaskId::Nucleotide) frame::keep_shown_by_mask(d, shown);
             glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
         }
         const frame::Layer& drawn_layer = inside_mask ? *inside_mask : l;
