@@ -39,6 +39,15 @@ bool impostor_culled(vec3 c, float r, float near_plane, float far_plane) {
     return -c.z + r < near_plane || -c.z - r > far_plane || length(c) <= r * 1.001;
 }
 
+// The normalised device depth of the plane through a sphere's centre c
+// (view space), kept behind the near plane and in front of the far one: a
+// point sprite's depth, which a flattened layer keeps (sphere_shade.glsl).
+// A quad's own depth is that of its plane, through the centre too.
+float centre_plane_ndc(vec3 c, mat4 proj, float near_plane) {
+    float z = min(c.z, -near_plane * 1.001);
+    return min((proj[2][2] * z + proj[3][2]) / -z, 0.99999);
+}
+
 // A sphere as one point sprite: one vertex, not six, and one primitive to
 // set up, which is what llvmpipe spends its time on when spheres are a few
 // pixels wide. The sprite is the square around the sphere's perspective

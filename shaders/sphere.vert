@@ -76,7 +76,7 @@ void main() {
     float sprite = culled ? -1.0 : point_sprite(c, r, u_proj, u_viewport, centre);
     bool drawn = sprite > 0.0 && sprite <= u_point_limit;
     gl_PointSize = drawn ? sprite : 1.0;
-    gl_Position = drawn ? vec4(centre, 0.0, 1.0) : vec4(0.0, 0.0, 2.0, 1.0);
+    gl_Position = drawn ? vec4(centre, centre_plane_ndc(c, u_proj, u_near), 1.0) : vec4(0.0, 0.0, 2.0, 1.0);
     v_ray = c;  // unused: sprite.frag casts the ray through the pixel
 #else
     // A quad (triangle strip) wastes fewer fragments than a triangle: 21% of its area, not 40%.

@@ -10,6 +10,7 @@ flat in uvec2 v_ids;
 
 uniform mat4 u_proj;
 uniform float u_near;
+uniform float u_depth_flatten;  // frame::Layer::depth_flatten (under 1; at 1 the FLAT_DEPTH variant)
 
 layout(location = 0) out vec4 o_albedo;       // rgb colour, a 1 where covered
 layout(location = 1) out vec4 o_normal;       // view-space normal * 0.5 + 0.5 (depth: the depth buffer)
@@ -41,9 +42,14 @@ void shade_sphere(vec3 rd) {
         p = rd * (u_near * 1.0001 / -rd.z);
         n = vec3(0.0, 0.0, 1.0);
     }
-    // Window depth of p: only the projection's z row matters (w = -p.z).
+#ifndef FLAT_DEPTH
+    // Window depth of p: only the projection's z row matters (w = -p.z),
+    // mixed with the primitive's own, the depth of the sphere's centre
+    // plane, by the layer's depth flattening. FLAT_DEPTH writes none: the
+    // primitive's depth stands, and the GL can test it before shading.
     float ndc = (u_proj[2][2] * p.z + u_proj[3][2]) / -p.z;
-    gl_FragDepth = clamp(ndc * 0.5 + 0.5, 0.0, 1.0);
+    gl_FragDepth = mix(clamp(ndc * 0.5 + 0.5, 0.0, 1.0), gl_FragCoord.z, u_depth_flatten);
+#endif
     o_albedo = vec4(v_colour.rgb, 1.0);
     o_normal = vec4(n * 0.5 + 0.5, 1.0);
     o_ids = v_ids;

@@ -142,7 +142,7 @@ void main() {
     // keep a wide point whose square reaches into the viewport.
     bool drawn = !culled && sprite > 0.0 && sprite <= u_point_limit;
     gl_PointSize = drawn ? sprite : 1.0;
-    gl_Position = drawn ? vec4(sprite_centre, 0.0, 1.0) : vec4(0.0, 0.0, 2.0, 1.0);
+    gl_Position = drawn ? vec4(sprite_centre, centre_plane_ndc(c, u_proj, u_near), 1.0) : vec4(0.0, 0.0, 2.0, 1.0);
     v_ray = c;  // unused: sprite.frag casts the ray through the pixel
 #else
     // After a point draw: only what it left out (a pixel of overlap, drawn

@@ -8,7 +8,8 @@ SceneUniforms::SceneUniforms(const Program& p)
     : view_(p.uniform("u_view")), proj_(p.uniform("u_proj")), origin_(p.uniform("u_origin")), near_(p.uniform("u_near")),
       far_(p.uniform("u_far")), colouring_(p.uniform("u_colouring")), colouring_to_(p.uniform("u_colouring_to")),
       colour_mix_(p.uniform("u_colour_mix")), single_(p.uniform("u_single")), palette_(p.uniform("u_palette")),
-      scope_(p.uniform("u_scope")), fade_(p.uniform("u_fade")), near_fade_(p.uniform("u_near_fade")) {}
+      scope_(p.uniform("u_scope")), fade_(p.uniform("u_fade")), near_fade_(p.uniform("u_near_fade")),
+      depth_flatten_(p.uniform("u_depth_flatten")) {}
 
 void SceneUniforms::set(const frame::View& v, const frame::Layer& l, const frame::Theme& t, const frame::Fade& fade) const {
     glUniformMatrix4fv(view_, 1, GL_FALSE, v.view.data());
@@ -24,6 +25,7 @@ void SceneUniforms::set(const frame::View& v, const frame::Layer& l, const frame
     glUniform2ui(scope_, fade.scope.begin, fade.scope.end);
     glUniform1f(fade_, fade.ends);
     glUniform2f(near_fade_, v.near_fade_nm[0], v.near_fade_nm[1]);
+    glUniform1f(depth_flatten_, std::clamp(l.depth_flatten, 0.0f, 1.0f));
 }
 
 }  // namespace st::render

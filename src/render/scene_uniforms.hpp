@@ -13,6 +13,10 @@ namespace st::render {
 // texture sampled in the vertex stage (20% at the fibers level).
 inline constexpr int kPaletteSize = 128;
 
+// Whether a layer is drawn with the FLAT_DEPTH variants: its depth wholly
+// flattened (frame::Layer::depth_flatten), no depth written per fragment.
+inline bool flat_depth(const frame::Layer& l) { return l.depth_flatten >= 1.0f; }
+
 class SceneUniforms {
 public:
     explicit SceneUniforms(const Program& p);
@@ -20,7 +24,7 @@ public:
     void set(const frame::View& v, const frame::Layer& l, const frame::Theme& t, const frame::Fade& fade) const;
 
 private:
-    GLint view_, proj_, origin_, near_, far_, colouring_, colouring_to_, colour_mix_, single_, palette_, scope_, fade_, near_fade_;
+    GLint view_, proj_, origin_, near_, far_, colouring_, colouring_to_, colour_mix_, single_, palette_, scope_, fade_, near_fade_, depth_flatten_;
 };
 
 }  // namespace st::render

@@ -19,17 +19,17 @@ SpherePass::Shading::Shading(GlApi api, const char* fragment, const std::string&
       point_limit(prog.uniform("u_point_limit")), viewport(prog.uniform("u_viewport")) {}
 
 SpherePass::SpherePass(GlApi api) : api_(api) {
-    shading(false, false);
-    shading(true, false);
+    shading(false, false, false);
+    shading(true, false, false);
     glGenVertexArrays(1, &vao_);
     glGenBuffers(1, &indices_);
     point_limit_px_ = point_sprite_limit(kMaxSpritePx, kMinSpritePx);
 }
 
-const SpherePass::Shading& SpherePass::shading(bool points, bool mix) {
-    const unsigned bits = (points ? 1u : 0u) | (mix ? 2u : 0u);
+const SpherePass::Shading& SpherePass::shading(bool points, bool mix, bool flat) {
+    const unsigned bits = (points ? 1u : 0u) | (mix ? 2u : 0u) | (flat ? 4u : 0u);
     auto& s = variants_[bits];
-    if (!s) s.emplace(api_, points ? "sprite.frag" : "sphere.frag", variant_defines(bits, {"POINTS", "COLOUR_MIX"}));
+    if (!s) s.emplace(api_, points ? "sprite.frag" : "sphere.frag", variant_defines(bits, {"POINTS", "COLOUR_MIX", "FLAT_DEPTH"}));
     return *s;
 }
 
@@ -76,8 +76,9 @@ uint64_t SpherePass::draw(const frame::View& v, const frame::Layer& l, const fra
         // the block's); the larger ones not hidden as quads, below.
         const bool culled = d.occlusion_culled && point_limit_px_ > 0 && d.occlusion_max_px <= point_limit_px_;
         const bool mix = l.colour_mix > 0;
+        const bool flat = flat_depth(l);
         if (culled && !d.visible.empty()) {
-            const Shading& sprites = shading(true, mix);
+            const Shading& sprites = shading(true, mix, flat);
             use(sprites);
             glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, stride, nullptr);
             glVertexAttribIPointer(1, 2, GL_UNSIGNED_INT, stride, reinterpret_cast<const void*>(uintptr_t{16}));
@@ -106,7 +107,7 @@ uint64_t SpherePass::draw(const frame::View& v, const frame::Layer& l, const fra
             const Range& run = runs[k];
             // Sprites where every sphere of the run fits one, quads elsewhere.
             const bool sprites = !culled && point_limit_px_ > 0 && k < d.run_largest_px.size() && d.run_largest_px[k] <= point_limit_px_;
-            const Shading& sh = shading(sprites, mix);
+            const Shading& sh = shading(sprites, mix, flat);
             use(sh);
             const auto offset = static_cast<uintptr_t>(run.begin - b.range.begin) * sizeof(frame::SphereInstance);
             glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offset));

@@ -25,15 +25,16 @@ public:
 private:
     // sphere.vert with quads (sphere.frag) or point sprites (POINTS,
     // sprite.frag): separate programs, as in the template pass; and each
-    // with COLOUR_MIX (made on first use) while the colouring changes.
+    // with COLOUR_MIX (made on first use) while the colouring changes, and
+    // FLAT_DEPTH for a layer whose depth is wholly flattened.
     struct Shading {
         Shading(GlApi api, const char* fragment, const std::string& defines);
         Program prog;
         SceneUniforms scene;
         GLint index, id_offset, mask_parent, base_colours, draw_alpha, by_base, fade_by_parent, point_limit, viewport;
     };
-    std::optional<Shading> variants_[4];  // points + 2 * mix
-    const Shading& shading(bool points, bool mix);
+    std::optional<Shading> variants_[8];  // points + 2 * mix + 4 * flat
+    const Shading& shading(bool points, bool mix, bool flat);
     GLuint vao_ = 0;
     GLuint indices_ = 0;
     std::vector<Range> large_runs_;  // scratch  // element buffer of the occlusion-culled draws, refilled per draw

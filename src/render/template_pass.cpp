@@ -68,8 +68,8 @@ TemplatePass::Shading::Shading(GlApi api, const char* fragment, const std::strin
       occlusion_size(prog.uniform("u_occlusion_size")) {}
 
 TemplatePass::TemplatePass(GlApi api) : api_(api) {
-    shading(false, false, false);
-    shading(true, false, false);
+    shading(false, false, false, false);
+    shading(true, false, false, false);
     glGenVertexArrays(1, &vao_);
     glGenBuffers(1, &instances_);
     glGenBuffers(1, &own_points_);
@@ -78,10 +78,10 @@ TemplatePass::TemplatePass(GlApi api) : api_(api) {
     point_limit_px_ = point_sprite_limit(kMaxSpritePx, kMinSpritePx);
 }
 
-const TemplatePass::Shading& TemplatePass::shading(bool points, bool tested, bool mix) {
-    const unsigned bits = (points ? 1u : 0u) | (tested ? 2u : 0u) | (mix ? 4u : 0u);
+const TemplatePass::Shading& TemplatePass::shading(bool points, bool tested, bool mix, bool flat) {
+    const unsigned bits = (points ? 1u : 0u) | (tested ? 2u : 0u) | (mix ? 4u : 0u) | (flat ? 8u : 0u);
     auto& s = variants_[bits];
-    if (!s) s.emplace(api_, points ? "sprite.frag" : "sphere.frag", variant_defines(bits, {"POINTS", "OCCLUSION_TEST", "COLOUR_MIX"}));
+    if (!s) s.emplace(api_, points ? "sprite.frag" : "sphere.frag", variant_defines(bits, {"POINTS", "OCCLUSION_TEST", "COLOUR_MIX", "FLAT_DEPTH"}));
     return *s;
 }
 
@@ -115,7 +115,7 @@ uint64_t TemplatePass::draw(const frame::View& v, const frame::Layer& l, const f
         // Every variant gets the same uniforms; the variant (points or
         // quads) and `limit` say which spheres a draw takes (see template.vert).
         auto use = [&](bool points, float limit, bool tested) {
-            const Shading& sh = shading(points, tested, l.colour_mix > 0);
+            const Shading& sh = shading(points, tested, l.colour_mix > 0, flat_depth(l));
             sh.prog.use();
             sh.scene.set(v, l, t, d.fade);
             glUniform3fv(sh.base_colours, 6, &t.bases[0].r);

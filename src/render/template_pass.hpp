@@ -46,10 +46,10 @@ private:
             histone_alpha, parent_nucleotides, point_limit, viewport, id_base, occlusion, occlusion_levels, occlusion_size;
     };
     // template.vert's variants (points: POINTS with sprite.frag, else
-    // sphere.frag; tested: OCCLUSION_TEST; mix: COLOUR_MIX), each made on
-    // its first draw but the two plain ones, made here.
-    std::optional<Shading> variants_[8];
-    const Shading& shading(bool points, bool tested, bool mix);
+    // sphere.frag; tested: OCCLUSION_TEST; mix: COLOUR_MIX; flat:
+    // FLAT_DEPTH), each made on its first draw but the two plain ones, made here.
+    std::optional<Shading> variants_[16];
+    const Shading& shading(bool points, bool tested, bool mix, bool flat);
     GLuint vao_ = 0, instances_ = 0;
     // Instances drawn from lists of their own (a phase's, streamed): where
     // in own_items_ each list lies.

@@ -740,3 +740,36 @@ TEST(GlRender, ANewHighlightShadedIntoTheLastFrameIsTheFrameDrawnWithIt) {
     EXPECT_THROW(other.recomposite(small), std::exception);
     gl().context.make_current();
 }
+
+TEST(GlRender, AWhollyFlattenedLayerDrawsWithoutDepthWritesAsTheMixedDepthDrewIt) {
+    // A layer whose depth is wholly flattened (frame::Layer::depth_flatten
+    // 1: each sphere a disc at its centre's depth, the flattened parent of
+    // every transition) is drawn by the FLAT_DEPTH variants, which write no
+    // depth per fragment. Just under 1 the exact variants mix the depths;
+    // the two must draw the same picture and ids (nothing jumps where the
+    // variant changes), and it must not be the picture of exact depths
+    // (depth_flatten 0), or the flattening would do nothing.
+    scale::ScaleParams p;
+    const auto focus = plan::resolve_focus(human(), plan::parse_focus("chr7"), p);
+    constexpr int kStep = 2, kOffBy = 32;
+    size_t changed_by_flattening = 0;
+    for (double s : {0.5, 1.5, 2.5, 3.5, 5.5, 5.8}) {
+        SCOPED_TRACE(s);
+        const frame::Frame f = frame::build_frame(human(), plan::build_plan(human(), s, 0, focus, p), p, gl().assets, {kW, kH}, gl().cache);
+        ASSERT_GE(f.layers.size(), 2u);
+        ASSERT_FLOAT_EQ(f.layers[0].flatten, 1.f);
+        ASSERT_FLOAT_EQ(f.layers[0].depth_flatten, 1.f);
+        frame::Frame mixed = f, exact = f;
+        mixed.layers[0].depth_flatten = 0.99999f;
+        exact.layers[0].depth_flatten = 0.f;
+        const Drawn flat = draw_and_read(f, kStep), near_flat = draw_and_read(mixed, kStep), sphere = draw_and_read(exact, kStep);
+        const auto [pixels, ids] = differing(flat, near_flat, kOffBy);
+        const auto [by_flattening, ids_by_flattening] = differing(flat, sphere, kOffBy);
+        std::printf("flat depth at %.2f: %zu pixels, %zu sampled ids differ from the mixed depth at 0.99999; %zu pixels, %zu ids from exact depth\n", s,
+                    pixels, ids, by_flattening, ids_by_flattening);
+        EXPECT_LE(pixels, static_cast<size_t>(kW * kH / 1000)) << "pixels differ";
+        EXPECT_LE(ids, flat.ids.size() / 1000) << "ids differ";
+        changed_by_flattening += by_flattening;
+    }
+    EXPECT_GT(changed_by_flattening, 0u) << "flattened depth draws what exact depth draws";
+}

@@ -245,6 +245,7 @@ Layer base_layer(const plan::Layer& pl, const scale::ScaleParams& p, const View&
     l.opacity = pl.opacity;
     l.mask_strength = pl.mask_strength;
     l.flatten = pl.flatten;
+    l.depth_flatten = pl.flatten;
     l.outline = pl.outline;
     l.ao = choose_ao(pl, p, v);
     return l;

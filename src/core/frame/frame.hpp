@@ -294,6 +294,13 @@ struct Layer {
     double track_lo = 0, track_hi = 0;  // Track colouring: the values of the colour map's ends at this level
     float opacity = 1;
     float flatten = 0;
+    // How flat the layer's depth is, as its colours are by `flatten` (the
+    // same value): 0, each sphere's surface; 1, each sphere a disc at the
+    // depth of its centre (the flattened layer's 2D picture, the overlaps
+    // decided disc by disc). In between the depth is mixed, so that the
+    // picture changes continuously. At 1 the renderer writes no depth per
+    // fragment, which lets the GL test depth before it shades.
+    float depth_flatten = 0;
     int masked_by = -1;         // index of an earlier layer; draw only over its matching ids
     float mask_strength = 1;    // 1: hidden where the mask fails; less: that much transparent there
     // With the mask whole: the renderer draws only the spheres whose own

@@ -124,6 +124,8 @@ std::string to_json(const Frame& f, const Genome& g) {
                                {"highlight_amount", l.highlight_amount},
                                {"opacity", l.opacity},
                                {"flatten", l.flatten},
+                               {"depth_flatten", l.depth_flatten},
+                               {"mask_strength", l.mask_strength},
                                {"masked_by", l.masked_by},
                                {"mask_cull", l.mask_cull},
                                {"outline", l.outline},

@@ -286,6 +286,30 @@ TEST(Frame, MaskTargetsAreExplicitLayerIndices) {
     EXPECT_TRUE(atoms.layers.empty());
 }
 
+TEST(Frame, DepthFlattensWithTheColours) {
+    // A layer's depth flattens as its shading does (frame::Layer::
+    // depth_flatten = flatten): a level by itself keeps the spheres' depth,
+    // the parent of every transition, wholly flat there, is drawn as discs
+    // at their centres' depth, and mid-flattening is in between.
+    Journey j;
+    for (double s : {0.0, 1.0, 3.0, 5.0, 7.0}) {
+        const frame::Frame f = j.at(s);
+        for (const auto& l : f.layers) EXPECT_EQ(l.depth_flatten, 0.f) << s;
+    }
+    for (double s : {0.5, 1.5, 2.5, 3.5, 5.5}) {
+        const frame::Frame f = j.at(s);
+        ASSERT_EQ(f.layers.size(), 2u) << s;
+        EXPECT_EQ(f.layers[0].depth_flatten, 1.f) << s;
+        EXPECT_EQ(f.layers[1].depth_flatten, 0.f) << s;
+    }
+    const frame::Frame mid = j.at(0.5 * (j.p.flatten_begin + j.p.flatten_end));
+    ASSERT_FALSE(mid.layers.empty());
+    EXPECT_GT(mid.layers[0].depth_flatten, 0.f);
+    EXPECT_LT(mid.layers[0].depth_flatten, 1.f);
+    EXPECT_EQ(mid.layers[0].depth_flatten, mid.layers[0].flatten);
+    EXPECT_NE(frame::to_json(j.at(0.5), mini()).find("\"depth_flatten\": 1.0"), std::string::npos);
+}
+
 TEST(Frame, HistonesAndAoFollowTheLevel) {
     Journey j;
     const auto& t = molecule::builtin_template();
